@@ -1,0 +1,171 @@
+"""Reading and writing doodlewalk's artifacts, in one place.
+
+Every stage writes through these functions, so that
+
+* a file appears under its final name only when it is complete (written to a
+  temporary name in the same folder, flushed, then renamed: a killed job never
+  leaves a file that looks finished), and
+* the formats other stages rely on (the skeleton JSON) are validated against
+  their schema in ``workflow/schemas/`` when written and when read.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import tempfile
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Iterator
+
+import cv2
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+SCHEMAS = REPO / "workflow" / "schemas"
+SKELETON_FORMAT = "doodlewalk.skeleton/1"
+
+
+class ArtifactError(ValueError):
+    """An artifact that does not follow its format; the message names the file."""
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; rename it to ``path`` on success.
+
+    On an exception the temporary file is removed and ``path`` is left as it
+    was, so readers only ever see complete files.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part" + path.suffix, dir=path.parent)
+    os.close(fd)
+    tmp_path = Path(tmp)
+    try:
+        yield tmp_path
+        with open(tmp_path, "rb+") as handle:
+            os.fsync(handle.fileno())
+        os.replace(tmp_path, path)
+    finally:
+        if tmp_path.exists():
+            tmp_path.unlink()
+
+
+def write_bytes(path: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically."""
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data)
+
+
+def write_json(path: str | os.PathLike, document: Any) -> None:
+    """Write a JSON document atomically, with sorted keys so equal content gives equal bytes."""
+    text = json.dumps(document, indent=1, sort_keys=True, allow_nan=False) + "\n"
+    write_bytes(path, text.encode("utf-8"))
+
+
+def read_json(path: str | os.PathLike) -> Any:
+    """Read a JSON document; a broken file raises ArtifactError naming it."""
+    try:
+        return json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ArtifactError(f"{path}: not a readable JSON file ({error})") from error
+
+
+def encode_png(image: np.ndarray) -> bytes:
+    """PNG bytes of an 8-bit gray, BGR or BGRA image (OpenCV channel order).
+
+    The compression level is fixed so that the same pixels give the same bytes.
+    """
+    ok, buffer = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, 6])
+    if not ok:
+        raise ArtifactError("could not encode PNG")
+    return buffer.tobytes()
+
+
+def write_png(path: str | os.PathLike, image: np.ndarray) -> None:
+    """Write an 8-bit image (gray, BGR or BGRA) as PNG atomically."""
+    write_bytes(path, encode_png(image))
+
+
+def write_mask(path: str | os.PathLike, mask: np.ndarray) -> None:
+    """Write a boolean mask as an 8-bit PNG with values 0 and 255."""
+    write_png(path, np.where(mask, 255, 0).astype(np.uint8))
+
+
+def read_mask(path: str | os.PathLike) -> np.ndarray:
+    """Read a mask PNG written by :func:`write_mask` as a boolean array (rows, columns)."""
+    image = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if image is None or image.ndim != 2:
+        raise ArtifactError(f"{path}: not a single-channel mask PNG")
+    return image > 127
+
+
+@lru_cache(maxsize=None)
+def schema(name: str) -> dict:
+    """The JSON Schema ``workflow/schemas/<name>.schema.yaml`` as a dict."""
+    import yaml
+
+    with open(SCHEMAS / f"{name}.schema.yaml", encoding="utf-8") as handle:
+        return yaml.safe_load(handle)
+
+
+def validate(document: Any, name: str, source: str | os.PathLike) -> None:
+    """Validate ``document`` against schema ``name``; raise ArtifactError naming ``source`` and the key."""
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(schema(name))
+    errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
+    if errors:
+        error = errors[0]
+        where = "/".join(str(p) for p in error.absolute_path) or "(top level)"
+        raise ArtifactError(f"{source}: {name} does not follow its schema at {where}: {error.message}")
+
+
+def check_skeleton_tree(skeleton: dict, source: str | os.PathLike) -> None:
+    """Check what the schema cannot: ids are indices, bones form one tree rooted at root_bone."""
+    joints, bones = skeleton["joints"], skeleton["bones"]
+    if [j["id"] for j in joints] != list(range(len(joints))):
+        raise ArtifactError(f"{source}: joint ids must be 0..{len(joints) - 1} in order")
+    if [b["id"] for b in bones] != list(range(len(bones))):
+        raise ArtifactError(f"{source}: bone ids must be 0..{len(bones) - 1} in order")
+    root = skeleton["root_bone"]
+    if root >= len(bones) or bones[root]["parent"] is not None:
+        raise ArtifactError(f"{source}: root_bone {root} must exist and have no parent")
+    for bone in bones:
+        a, b = bone["joints"]
+        if max(a, b) >= len(joints) or a == b:
+            raise ArtifactError(f"{source}: bone {bone['id']} names joints {a}, {b} that do not exist")
+        parent = bone["parent"]
+        if bone["id"] != root:
+            if parent is None or parent >= len(bones):
+                raise ArtifactError(f"{source}: bone {bone['id']} has no valid parent")
+            if a not in bones[parent]["joints"]:
+                raise ArtifactError(f"{source}: bone {bone['id']}'s proximal joint {a} is not on its parent")
+    # Walking up from every bone must reach the root without repeating a bone.
+    for bone in bones:
+        seen, current = set(), bone["id"]
+        while current is not None:
+            if current in seen:
+                raise ArtifactError(f"{source}: the bones contain a cycle through bone {current}")
+            seen.add(current)
+            current = bones[current]["parent"]
+    edges = {frozenset(b["joints"]) for b in bones}
+    if len(edges) != len(bones) or len(bones) != len(joints) - 1:
+        raise ArtifactError(f"{source}: the skeleton is not a tree ({len(bones)} bones, {len(joints)} joints)")
+
+
+def write_skeleton(path: str | os.PathLike, skeleton: dict) -> None:
+    """Validate a skeleton document and write it atomically as JSON."""
+    validate(skeleton, "skeleton", path)
+    check_skeleton_tree(skeleton, path)
+    write_json(path, skeleton)
+
+
+def read_skeleton(path: str | os.PathLike) -> dict:
+    """Read and validate ``skeleton.json``."""
+    skeleton = read_json(path)
+    validate(skeleton, "skeleton", path)
+    check_skeleton_tree(skeleton, path)
+    return skeleton

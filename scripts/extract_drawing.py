@@ -1,0 +1,639 @@
+"""Extraction: cut the character out of a photographed drawing.
+
+The paper (Lingens et al. 2020) models the background as one grayscale
+Gaussian and keeps the pixels far from it. doodlewalk keeps that model but
+makes it work on real phone photos:
+
+1. Work on a copy whose longer side is ``working_size`` pixels (JPEGs are
+   decoded at reduced DCT scale), so a 12-megapixel photo costs little.
+2. Flatten uneven lighting: estimate the paper's colour at every pixel with a
+   large max filter (ink is darker than paper), smoothed, and divide by it.
+3. Ink strength of a pixel is ``1 - min over R, G, B of (pixel / paper)``: gray
+   pencil, black marker and yellow crayon (whose blue channel is low) all stand
+   out, which plain gray does not give for yellow.
+4. Model the paper's ink strength as a Gaussian (robust mean and spread: median
+   and MAD) and keep pixels far from it, with hysteresis (weak pixels are kept
+   when they touch strong ones), so faint strokes survive without speckle.
+5. Close small gaps in strokes, then fill what the outline encloses, tolerating
+   gaps up to ``gap_fraction`` of the character's size: the paper inside a
+   body's outline belongs to the character even when the outline is not quite
+   closed.
+6. Group pieces that lie close together (a head drawn apart from its neck),
+   drop specks, score the groups (filled area, less for shapes that run along
+   the photo's border such as a paper edge or a shadow) and keep the best as
+   the character; the others are recorded as candidates.
+
+The upright photo's pixel frame (EXIF orientation applied) is the frame of
+every artifact. A photo with a real alpha channel uses it instead of steps 2-5.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from doodlewalk import artifacts
+from doodlewalk.photo import Photo, PhotoError, PhotoLimits, open_photo
+
+log = logging.getLogger("extract_drawing")
+
+
+class RefusedDrawing(ValueError):
+    """A photo that decodes but holds no character doodlewalk can animate."""
+
+
+@dataclass(frozen=True)
+class ExtractionSettings:
+    """Settings of the extraction stage (config section ``extraction``).
+
+    working_size: longer side of the working copy, in pixels.
+    paper_window: size of the max filter that estimates the paper's colour, as
+        a fraction of the working copy's longer side.
+    ink_sigma_high, ink_sigma_low: hysteresis thresholds, in standard deviations
+        of the paper's ink strength above its mean.
+    ink_floor_high, ink_floor_low: the same thresholds' lower bounds, in ink
+        strength (0 = paper, 1 = black), so that a very clean page does not
+        turn paper grain into ink.
+    stroke_close_fraction: radius of the closing that joins broken strokes, as a
+        fraction of the working copy's longer side.
+    gap_fraction: widest gap between a stroke's end and another stroke that is
+        bridged (the outline counts as closed), as a fraction of the
+        character's larger bounding-box side.
+    leak_fraction: passages narrower than twice this (fraction of the
+        character's size) do not let the outside in when filling the outline.
+    join_fraction: pieces closer than this (fraction of the character's size)
+        belong to one character.
+    speck_fraction: pieces smaller than this fraction of the largest piece's
+        area are specks.
+    min_character_fraction: a character whose larger side is below this
+        fraction of the photo's longer side is refused as too small.
+    min_character_px: the same bound in full-resolution pixels.
+    max_ink_fraction: a page where more than this fraction of pixels is ink has
+        no clear character.
+    sprite_margin_fraction: margin around the character in the sprite, as a
+        fraction of its larger side.
+    max_megapixels, min_side_px: photos above or below these sizes are refused
+        before decoding.
+    """
+
+    working_size: int = 1000
+    paper_window: float = 0.03
+    ink_sigma_high: float = 8.0
+    ink_sigma_low: float = 4.0
+    ink_floor_high: float = 0.12
+    ink_floor_low: float = 0.06
+    stroke_close_fraction: float = 0.003
+    gap_fraction: float = 0.06
+    leak_fraction: float = 0.008
+    edge_margin_fraction: float = 0.005
+    join_fraction: float = 0.03
+    speck_fraction: float = 0.01
+    min_character_fraction: float = 0.03
+    min_character_px: int = 40
+    max_ink_fraction: float = 0.5
+    sprite_margin_fraction: float = 0.05
+    max_megapixels: float = 64.0
+    min_side_px: int = 64
+
+    @classmethod
+    def from_config(cls, section: dict | None) -> "ExtractionSettings":
+        """Settings from the config's ``extraction`` section (unknown keys are an error)."""
+        section = dict(section or {})
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(section) - known)
+        if unknown:
+            raise ValueError(f"unknown extraction settings: {', '.join(unknown)}")
+        return cls(**section)
+
+    @property
+    def photo_limits(self) -> PhotoLimits:
+        return PhotoLimits(max_megapixels=self.max_megapixels, min_side_px=self.min_side_px)
+
+
+@dataclass
+class Candidate:
+    """One character candidate in working-copy pixels."""
+
+    label: int
+    area: int
+    bbox: tuple[int, int, int, int]  # x0, y0, x1, y1 (exclusive)
+    border_contact: float
+    elongation: float
+    score: float
+
+
+# --------------------------------------------------------------------------- #
+# Pure functions on arrays
+# --------------------------------------------------------------------------- #
+
+
+def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
+    """Shrink an RGB uint8 image so its longer side is at most ``working_size``; float32 in [0, 1]."""
+    rows, cols = rgb.shape[:2]
+    scale = working_size / max(rows, cols)
+    image = rgb
+    if scale < 1:
+        size = (max(1, round(cols * scale)), max(1, round(rows * scale)))
+        image = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
+    return image.astype(np.float32) / 255.0
+
+
+def paper_colour(rgb: np.ndarray, window_px: int) -> np.ndarray:
+    """Estimate the paper's colour at every pixel (same shape as ``rgb``, float32).
+
+    A max filter of ``window_px`` removes ink narrower than the window (ink is
+    darker than paper in every channel); a median and a Gaussian then smooth the
+    estimate. Computed at an eighth of the resolution: the field is smooth.
+    """
+    rows, cols = rgb.shape[:2]
+    factor = 8
+    small = cv2.resize(rgb, (max(1, cols // factor), max(1, rows // factor)), interpolation=cv2.INTER_AREA)
+    k = max(3, (window_px // factor) | 1)
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))
+    bright = cv2.dilate(small, kernel)
+    bright = cv2.medianBlur(bright, 5) if min(bright.shape[:2]) >= 5 else bright
+    bright = cv2.GaussianBlur(bright, (0, 0), k / 2)
+    field = cv2.resize(bright, (cols, rows), interpolation=cv2.INTER_LINEAR)
+    return np.maximum(field, 1.0 / 255.0)
+
+
+def ink_strength(rgb: np.ndarray, paper: np.ndarray) -> np.ndarray:
+    """Ink strength per pixel: ``1 - min_c(rgb_c / paper_c)``, clipped to [0, 1].
+
+    0 is paper; a saturated colour scores high even when it is light (yellow
+    crayon's blue channel is far below the paper's).
+    """
+    ratio = np.min(rgb / paper, axis=2)
+    return np.clip(1.0 - ratio, 0.0, 1.0).astype(np.float32)
+
+
+def background_gaussian(strength: np.ndarray) -> tuple[float, float]:
+    """Robust mean and standard deviation of the paper's ink strength (median, 1.4826 MAD).
+
+    Most of a page is paper, so the median and the MAD describe the paper and
+    ignore the ink.
+    """
+    sample = strength[::2, ::2].ravel()
+    median = float(np.median(sample))
+    mad = float(np.median(np.abs(sample - median)))
+    return median, max(1.4826 * mad, 1e-3)
+
+
+def hysteresis(strength: np.ndarray, low: float, high: float) -> np.ndarray:
+    """Pixels above ``low`` that are connected to a pixel above ``high`` (boolean)."""
+    weak = (strength > low).astype(np.uint8)
+    count, labels = cv2.connectedComponents(weak, connectivity=8)
+    strong_labels = np.unique(labels[strength > high])
+    keep = np.zeros(count, dtype=bool)
+    keep[strong_labels] = True
+    keep[0] = False
+    return keep[labels]
+
+
+def disk(radius: int) -> np.ndarray:
+    """A disk-shaped structuring element of the given radius in pixels."""
+    radius = max(0, int(radius))
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
+
+
+def close_strokes(ink: np.ndarray, radius: int) -> np.ndarray:
+    """Join strokes broken by crayon grain or a lifted pen (closing by a disk of ``radius`` px)."""
+    if radius < 1:
+        return ink
+    pad = radius + 1
+    padded = cv2.copyMakeBorder(ink.astype(np.uint8), pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0)
+    closed = cv2.morphologyEx(padded, cv2.MORPH_CLOSE, disk(radius))
+    return closed[pad:-pad, pad:-pad].astype(bool)
+
+
+def stroke_ends(ink: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Thin the ink to one-pixel lines; return (skeleton, end points as an (n, 2) array of row, column).
+
+    An end point is found by the hit-and-miss idea in its counting form: a
+    skeleton pixel with exactly one skeleton neighbour.
+    """
+    skeleton = cv2.ximgproc.thinning(ink.astype(np.uint8) * 255) > 0
+    neighbours = cv2.filter2D(skeleton.astype(np.uint8), -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT)
+    ends = np.argwhere(skeleton & (neighbours == 2))
+    return skeleton, ends
+
+
+def bridge_gaps(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np.ndarray:
+    """Close gaps in outlines by joining each stroke end to the nearest other stroke within ``max_gap_px``.
+
+    "Other" means not reachable from the end along its own stroke within
+    ``3 * max_gap_px`` skeleton steps, so a stroke is never bridged to itself
+    and a concavity between two continuous strokes (the space between two
+    legs) stays open. Ends on the photo's border are not bridged. Returns the ink with the bridges drawn ``line_px`` thick.
+    """
+    if max_gap_px < 2:
+        return ink
+    skeleton, ends = stroke_ends(ink)
+    if len(ends) == 0:
+        return ink
+    rows, cols = ink.shape
+    points = np.argwhere(skeleton)
+    bridged = ink.astype(np.uint8).copy()
+    reach = 3 * max_gap_px
+    offsets = [(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if dy or dx]
+    for r, c in ends:
+        if min(r, c, rows - 1 - r, cols - 1 - c) < 3:
+            continue  # a stroke cut by the photo's edge is not a gap in an outline
+        # Pixels of the end's own stroke: a breadth-first walk along the skeleton.
+        own = {(int(r), int(c))}
+        frontier = [(int(r), int(c))]
+        for _ in range(reach):
+            nxt = []
+            for y, x in frontier:
+                for dy, dx in offsets:
+                    q = (y + dy, x + dx)
+                    if 0 <= q[0] < rows and 0 <= q[1] < cols and skeleton[q] and q not in own:
+                        own.add(q)
+                        nxt.append(q)
+            if not nxt:
+                break
+            frontier = nxt
+        near = points[(np.abs(points[:, 0] - r) <= max_gap_px) & (np.abs(points[:, 1] - c) <= max_gap_px)]
+        best, best_d = None, float(max_gap_px) ** 2
+        for y, x in near:
+            if (int(y), int(x)) in own:
+                continue
+            d = float((y - r) ** 2 + (x - c) ** 2)
+            if d <= best_d:
+                best, best_d = (int(x), int(y)), d
+        if best is not None:
+            cv2.line(bridged, (int(c), int(r)), best, 1, thickness=line_px)
+    return bridged.astype(bool)
+
+
+def fill_enclosed(ink: np.ndarray, gap_px: int) -> np.ndarray:
+    """Ink plus everything it encloses, counting gaps up to ``2 * gap_px`` wide as closed.
+
+    The outside is the paper connected to the photo's border through passages
+    wider than the gap: the border-connected part of the paper opened by a disk
+    of radius ``gap_px``. Everything else is the silhouette. A concavity
+    narrower than the gap (between two legs drawn touching) is filled too.
+    """
+    paper = (~ink).astype(np.uint8)
+    pad = gap_px + 2
+    paper = cv2.copyMakeBorder(paper, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=1)
+    if gap_px >= 1:
+        paper = cv2.morphologyEx(paper, cv2.MORPH_OPEN, disk(gap_px))
+    count, labels = cv2.connectedComponents(paper, connectivity=4)
+    outside = labels == labels[0, 0]
+    return ~outside[pad:-pad, pad:-pad]
+
+
+def border_contact(component: np.ndarray) -> float:
+    """Fraction of a component's outline that lies on the image border (0 to 1)."""
+    mask = component.astype(np.uint8)
+    edge = mask - cv2.erode(mask, np.ones((3, 3), np.uint8), borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    outline = int(edge.sum())
+    if outline == 0:
+        return 0.0
+    frame = np.zeros_like(mask, dtype=bool)
+    frame[:2, :] = frame[-2:, :] = frame[:, :2] = frame[:, -2:] = True
+    return float(np.count_nonzero(edge.astype(bool) & frame)) / outline
+
+
+def elongation(component: np.ndarray) -> float:
+    """Ratio of the longer to the shorter side of the component's minimum-area rectangle."""
+    points = cv2.findNonZero(component.astype(np.uint8))
+    (_, _), (w, h), _ = cv2.minAreaRect(points)
+    return float(max(w, h) / max(1.0, min(w, h)))
+
+
+def group_pieces(silhouette: np.ndarray, join_px: int, speck_fraction: float) -> tuple[np.ndarray, int]:
+    """Label the silhouette's pieces, dropping specks and joining pieces closer than ``join_px``.
+
+    Returns (labels, count): labels is int32, 0 for background; each group of
+    joined pieces shares one label 1..count-1. Only silhouette pixels carry a label.
+    """
+    count, pieces, stats, _ = cv2.connectedComponentsWithStats(silhouette.astype(np.uint8), connectivity=8)
+    if count <= 1:
+        return np.zeros(silhouette.shape, np.int32), 1
+    areas = stats[1:, cv2.CC_STAT_AREA]
+    keep = np.concatenate([[False], areas >= speck_fraction * areas.max()])
+    kept = keep[pieces]
+    if join_px >= 1:
+        grown = cv2.dilate(kept.astype(np.uint8), disk(join_px))
+    else:
+        grown = kept.astype(np.uint8)
+    count, groups = cv2.connectedComponents(grown, connectivity=8)
+    groups = np.where(kept, groups, 0).astype(np.int32)
+    return groups, count
+
+
+def score_candidates(groups: np.ndarray, count: int) -> list[Candidate]:
+    """Score each group as the main character: its area, less for border-hugging or band-like shapes.
+
+    A paper edge, a table or a shadow's rim shows up as a long band along the
+    border; a character rarely does.
+    """
+    candidates = []
+    for label in range(1, count):
+        component = groups == label
+        area = int(np.count_nonzero(component))
+        if area == 0:
+            continue
+        ys, xs = np.nonzero(component)
+        bbox = (int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+        contact = border_contact(component)
+        stretch = elongation(component)
+        score = area * max(0.0, 1.0 - 2.0 * contact) / (1.0 + max(0.0, stretch - 6.0))
+        candidates.append(Candidate(label, area, bbox, round(contact, 4), round(stretch, 3), float(score)))
+    candidates.sort(key=lambda c: (-c.score, c.bbox))
+    return candidates
+
+
+def silhouette_from_alpha(alpha: np.ndarray, working_shape: tuple[int, int]) -> np.ndarray:
+    """The silhouette given by a real alpha channel, at the working size (boolean)."""
+    small = cv2.resize(alpha, (working_shape[1], working_shape[0]), interpolation=cv2.INTER_AREA)
+    return small > 127
+
+
+def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSettings) -> dict:
+    """Find the character in an upright RGB uint8 image (any resolution).
+
+    Returns a dict with the working copy's boolean ``silhouette`` of the chosen
+    character, the ``labels`` image, the ranked ``candidates``, and the
+    ``stats`` (background Gaussian, thresholds, ink fraction). Raises
+    RefusedDrawing when no character can be found.
+    """
+    work = working_copy(rgb, settings.working_size)
+    rows, cols = work.shape[:2]
+    long_side = max(rows, cols)
+    stats: dict = {"working_size": [cols, rows]}
+    if alpha is not None:
+        if int(alpha.max()) < 128:
+            raise RefusedDrawing("the image is fully transparent: its alpha channel hides every pixel")
+        silhouette = silhouette_from_alpha(alpha, (rows, cols))
+        stats["source"] = "alpha"
+    else:
+        paper = paper_colour(work, max(3, round(settings.paper_window * long_side)))
+        strength = cv2.GaussianBlur(ink_strength(work, paper), (0, 0), 0.7)
+        mean, sigma = background_gaussian(strength)
+        high = mean + max(settings.ink_sigma_high * sigma, settings.ink_floor_high)
+        low = mean + max(settings.ink_sigma_low * sigma, settings.ink_floor_low)
+        ink = hysteresis(strength, low, high)
+        ink_fraction = float(np.count_nonzero(ink)) / ink.size
+        stats.update(
+            source="photo",
+            background_mean=round(mean, 5),
+            background_sigma=round(sigma, 5),
+            threshold_low=round(low, 5),
+            threshold_high=round(high, 5),
+            ink_fraction=round(ink_fraction, 5),
+        )
+        if ink_fraction > settings.max_ink_fraction:
+            raise RefusedDrawing(
+                f"no clear character: {ink_fraction:.0%} of the page differs from the paper "
+                f"(more than {settings.max_ink_fraction:.0%}); is it a photo of a drawing on paper?"
+            )
+        ink = close_strokes(ink, round(settings.stroke_close_fraction * long_side))
+        # First pass with a small gap finds the character's size; the second
+        # fills its outline with a gap tolerance scaled to that size.
+        rough = fill_enclosed(ink, 2)
+        rough_groups, rough_count = group_pieces(rough, round(settings.join_fraction * long_side * 0.5), 0.01)
+        rough_candidates = score_candidates(rough_groups, rough_count)
+        if not rough_candidates:
+            raise RefusedDrawing("no drawing found: the page looks blank")
+        x0, y0, x1, y1 = rough_candidates[0].bbox
+        size = max(x1 - x0, y1 - y0)
+        ink = bridge_gaps(ink, round(settings.gap_fraction * size))
+        silhouette = fill_enclosed(ink, max(1, round(settings.leak_fraction * size)))
+    if not silhouette.any():
+        raise RefusedDrawing("no drawing found: the page looks blank")
+    first = group_pieces(silhouette, 1, settings.speck_fraction)
+    provisional = score_candidates(*first)
+    x0, y0, x1, y1 = provisional[0].bbox
+    size = max(x1 - x0, y1 - y0)
+    groups, count = group_pieces(silhouette, max(1, round(settings.join_fraction * size)), settings.speck_fraction)
+    candidates = score_candidates(groups, count)
+    if not candidates or candidates[0].score <= 0:
+        raise RefusedDrawing("no clear character: every shape found runs along the photo's border")
+    chosen = groups == candidates[0].label
+    filled = fill_enclosed(chosen, 0)
+    margin = round(settings.edge_margin_fraction * size)
+    if margin >= 1:
+        # The threshold cuts through a stroke's soft, anti-aliased edge; a thin
+        # margin keeps the whole line in the sprite.
+        filled = cv2.dilate(filled.astype(np.uint8), disk(margin)).astype(bool)
+    return {"silhouette": filled, "candidates": candidates, "stats": stats, "working_shape": (rows, cols)}
+
+
+def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int]) -> np.ndarray:
+    """Scale a working-size boolean silhouette to ``full_size`` (width, height) with smooth edges."""
+    width, height = full_size
+    soft = cv2.GaussianBlur(silhouette.astype(np.float32), (0, 0), 0.8)
+    big = cv2.resize(soft, (width, height), interpolation=cv2.INTER_LINEAR)
+    return big >= 0.5
+
+
+def check_character_size(mask: np.ndarray, settings: ExtractionSettings) -> tuple[int, int, int, int]:
+    """The character's bounding box (x0, y0, x1, y1) in full pixels; RefusedDrawing when too small."""
+    ys, xs = np.nonzero(mask)
+    if len(xs) == 0:
+        raise RefusedDrawing("no drawing found: the page looks blank")
+    x0, y0, x1, y1 = int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1
+    size = max(x1 - x0, y1 - y0)
+    needed = max(settings.min_character_px, round(settings.min_character_fraction * max(mask.shape)))
+    if size < needed:
+        raise RefusedDrawing(
+            f"the character is too small to animate: {size} pixels across, at least {needed} needed"
+        )
+    return x0, y0, x1, y1
+
+
+def sprite_box(bbox: tuple[int, int, int, int], shape: tuple[int, int], margin_fraction: float) -> tuple:
+    """The sprite's crop (x0, y0, x1, y1): the character's box grown by a margin, inside the image."""
+    x0, y0, x1, y1 = bbox
+    margin = round(margin_fraction * max(x1 - x0, y1 - y0))
+    rows, cols = shape
+    return max(0, x0 - margin), max(0, y0 - margin), min(cols, x1 + margin), min(rows, y1 + margin)
+
+
+def make_sprite(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
+    """An RGBA sprite (uint8, RGB order) cropped to ``box``, alpha 255 on the character and 0 elsewhere."""
+    x0, y0, x1, y1 = box
+    alpha = np.where(mask[y0:y1, x0:x1], 255, 0).astype(np.uint8)
+    return np.dstack([rgb[y0:y1, x0:x1], alpha])
+
+
+def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: bool = True) -> dict:
+    """Run the whole stage on one file; return mask, sprite and the record for ``character.json``.
+
+    The character is found on a working copy decoded at reduced scale where the
+    format allows it (JPEG); the full-resolution pixels are decoded only for the
+    sprite (``with_sprite``), so the record and the mask always come from the
+    same working copy. Raises PhotoError or RefusedDrawing naming the file.
+    """
+    name = Path(photo_path).name
+    limits = settings.photo_limits
+    photo: Photo = open_photo(photo_path, limits, max_side=settings.working_size)
+    try:
+        result = segment(photo.rgb, photo.alpha, settings)
+        mask = full_resolution_mask(result["silhouette"], photo.full_size)
+        bbox = check_character_size(mask, settings)
+    except RefusedDrawing as error:
+        raise RefusedDrawing(f"{name}: {error}") from error
+    if with_sprite and photo.rgb.shape[1::-1] != tuple(photo.full_size):
+        photo = open_photo(photo_path, limits)
+    box = sprite_box(bbox, mask.shape, settings.sprite_margin_fraction)
+    sprite = make_sprite(photo.rgb, mask, box) if with_sprite else None
+    rows, cols = result["working_shape"]
+    sx, sy = photo.full_size[0] / cols, photo.full_size[1] / rows
+
+    def to_full(b):
+        return [round(b[0] * sx), round(b[1] * sy), round(b[2] * sx), round(b[3] * sy)]
+
+    record = {
+        "status": "accepted",
+        "reason": None,
+        "source": name,
+        "image": {"width": photo.full_size[0], "height": photo.full_size[1]},
+        "file_format": photo.file_format,
+        "mode": photo.mode,
+        "exif_orientation": photo.exif_orientation,
+        "alpha_used": photo.alpha is not None,
+        "character": {"bbox": list(bbox), "area_px": int(np.count_nonzero(mask))},
+        "sprite_box": list(box),
+        "candidates": [
+            {
+                "bbox": to_full(c.bbox),
+                "area_px": round(c.area * sx * sy),
+                "border_contact": c.border_contact,
+                "elongation": c.elongation,
+                "score": round(c.score * sx * sy, 1),
+                "chosen": i == 0,
+            }
+            for i, c in enumerate(result["candidates"][:10])
+        ],
+        "stats": result["stats"],
+        "settings": asdict(settings),
+    }
+    return {"mask": mask, "sprite": sprite, "record": record}
+
+
+def refusal_record(photo_path: str | Path, reason: str, settings: ExtractionSettings) -> dict:
+    """The ``character.json`` record of a refused drawing."""
+    return {
+        "status": "refused",
+        "reason": reason,
+        "source": Path(photo_path).name,
+        "settings": asdict(settings),
+    }
+
+
+# --------------------------------------------------------------------------- #
+# Baselines, for the benchmark
+# --------------------------------------------------------------------------- #
+
+
+def largest_component(mask: np.ndarray) -> np.ndarray:
+    """The largest 8-connected component of a boolean mask (empty mask stays empty)."""
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    if count <= 1:
+        return np.zeros_like(mask, dtype=bool)
+    return labels == 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+
+
+def baseline_gray_gaussian(rgb: np.ndarray, k: float = 3.0) -> np.ndarray:
+    """The paper's method: a grayscale Gaussian background, pixels beyond ``k`` sigma, holes filled.
+
+    Mean and standard deviation are the plain ones of the gray image; the
+    largest far-off component is kept and its holes filled (boolean, same size as ``rgb``).
+    """
+    gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    far = np.abs(gray - gray.mean()) > k * gray.std()
+    return fill_enclosed(largest_component(far), 0)
+
+
+def baseline_adaptive_floodfill(rgb: np.ndarray) -> np.ndarray:
+    """AnimatedDrawings' segmentation: adaptive threshold, closing, dilation, flood fill from the border.
+
+    Follows ``image_to_annotations.segment`` of facebookresearch/AnimatedDrawings:
+    minimum over channels, Gaussian adaptive threshold (block 115, C 8), two
+    closings and two dilations by a 3x3 square, flood fill from the border,
+    largest region (boolean, same size as ``rgb``).
+    """
+    gray = np.min(rgb, axis=2)
+    binary = cv2.adaptiveThreshold(gray, 255, cv2.ADAPTIVE_THRESH_GAUSSIAN_C, cv2.THRESH_BINARY, 115, 8)
+    binary = cv2.bitwise_not(binary)
+    kernel = np.ones((3, 3), np.uint8)
+    binary = cv2.morphologyEx(binary, cv2.MORPH_CLOSE, kernel, iterations=2)
+    binary = cv2.morphologyEx(binary, cv2.MORPH_DILATE, kernel, iterations=2)
+    return fill_enclosed(largest_component(fill_enclosed(binary > 0, 0)), 0)
+
+
+# --------------------------------------------------------------------------- #
+# Entry points
+# --------------------------------------------------------------------------- #
+
+
+def write_outputs(result: dict, mask_path, sprite_path) -> None:
+    """Write mask.png and sprite.png atomically."""
+    artifacts.write_mask(mask_path, result["mask"])
+    sprite = result["sprite"]
+    artifacts.write_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA))
+
+
+def find_character(photo_path, record_path, settings: ExtractionSettings) -> dict:
+    """Decide whether a photo holds a character; write its record (accepted or refused)."""
+    try:
+        record = extract(photo_path, settings, with_sprite=False)["record"]
+    except (PhotoError, RefusedDrawing) as error:
+        log.warning("refused: %s", error)
+        record = refusal_record(photo_path, str(error), settings)
+    artifacts.write_json(record_path, record)
+    return record
+
+
+def run(smk) -> None:
+    """Entry point under Snakemake's ``script:`` directive."""
+    logging.basicConfig(filename=smk.log[0], level=logging.INFO, format="%(asctime)s %(levelname)s %(message)s")
+    settings = ExtractionSettings.from_config(smk.params.settings)
+    photo = smk.input.photo
+    if "record" in smk.output.keys():
+        record = find_character(photo, smk.output.record, settings)
+        log.info("%s: %s %s", photo, record["status"], record["reason"] or "")
+        return
+    result = extract(photo, settings)
+    write_outputs(result, smk.output.mask, smk.output.sprite)
+    log.info("%s: character %s, sprite %s", photo, result["record"]["character"], result["record"]["sprite_box"])
+
+
+def main(argv: list[str]) -> int:
+    """Command line: ``extract_drawing.py PHOTO --mask M --sprite S [--record R]``."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("photo")
+    parser.add_argument("--mask")
+    parser.add_argument("--sprite")
+    parser.add_argument("--record", help="write the character.json record (accepted or refused)")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(message)s")
+    settings = ExtractionSettings()
+    if args.record:
+        record = find_character(args.photo, args.record, settings)
+        if record["status"] != "accepted":
+            return 1
+    if args.mask and args.sprite:
+        try:
+            result = extract(args.photo, settings)
+        except (PhotoError, RefusedDrawing) as error:
+            log.error("%s", error)
+            return 1
+        write_outputs(result, args.mask, args.sprite)
+    return 0
+
+
+if "snakemake" in globals():
+    run(snakemake)  # noqa: F821
+elif __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
