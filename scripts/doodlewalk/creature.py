@@ -1,0 +1,808 @@
+"""The creature: a skeleton made physical, its controller network, and how well it walks.
+
+One module serves the evolution (``evolve_controller``) and every later replay, so that a
+genome moves the same way wherever it is simulated.
+
+Body
+    Each bone becomes one rigid Box2D body: a convex octagon approximating a capsule that
+    is exactly as long as the bone (joint to joint, in metres = pixels / pixels_per_metre)
+    and as wide as the drawing is there (the bone's ``width``), with rounded ends. Lengths and
+    widths below ``physics.min_part_m`` are raised to it (Box2D cannot simulate slivers).
+    Density, friction and restitution come from ``physics``. The image's y axis points down;
+    the world's points up, so y is flipped. The creature starts as drawn, its lowest point
+    touching the flat ground (y = 0), its centre of mass at x = 0, under gravity, stepped
+    ``physics.steps_per_second`` times per second.
+
+    Parts of one creature never collide with each other (all their fixtures share a
+    negative Box2D ``groupIndex``), only with the ground: a drawing's limbs overlap at the
+    joints and often cross each other in the picture, so self-collision would make most
+    drawings explode at the first step (``physics.self_collision`` turns it on for
+    experiments; then only bones not sharing a joint collide).
+
+Joints
+    Every non-root bone hangs on its parent by a revolute joint at its proximal joint. The
+    joint angle is 0 as drawn and limited to +-``joint_range_rad``. Its motor drives the
+    child relative to the parent at the speed the controller asks, up to
+    ``motor_max_speed_rad_s``, with a maximum torque proportional to the child bone's length:
+    ``motor_torque`` x (the creature's weight in newtons) x (bone length in metres), so every
+    drawing, heavy or light, gets motors of the same relative strength. All other constants
+    are the same for every joint, as in the paper.
+
+Blob
+    A one-bone creature has no joint. It gets one *virtual* joint instead: a motor between the
+    body and a virtual pivot fixed in the world (implemented as a torque on the body,
+    ``tau = clip(gain * (omega_wanted - omega), +-tau_max)`` with ``tau_max`` as for a joint
+    of that bone's length), so it can roll and rock along the ground. The flip rule does
+    not apply to a blob (rolling is its way of walking); the pose term uses its root angle
+    wrapped to [-pi, pi].
+
+Controller (as in the paper)
+    A feed-forward network evaluated every ``control_every`` physics steps (1: every step).
+    Inputs: every joint angle relative to the drawn pose (rad), the root bone's angle
+    relative to its start (rad), its height above its start (m), its velocity (vx, vy in m/s)
+    and angular velocity (rad/s), optionally a clock (sin, cos of 2 pi ``clock_hz`` t, off by
+    default), and a constant 1 (bias). One hidden tanh layer as wide as the output. Outputs:
+    tanh, times ``motor_max_speed_rad_s``: the desired joint speeds. Velocities are finite
+    differences of positions between steps (exact for Box2D's symplectic Euler positions,
+    and they save Python calls into Box2D).
+
+Fitness (metres)
+    ``fitness = |dx| * exp(-pose_weight * D)`` where ``dx`` is the horizontal displacement
+    of the creature's centre of mass (m) between the start and the end of the run, and
+    ``D`` is the mean, over the simulated steps, of ``|root angle - start| + mean over joints
+    of |joint angle|`` (radians; the root term wrapped to [-pi, pi]). Either walking direction
+    counts. ``exp(-pose_weight * D)`` favours motions that keep close to the drawn pose.
+
+Early ends (checked after every step)
+    * ``flip``: the root turned more than ``flip_limit_rad`` from its start. The run ends and
+      scores its fitness at that moment times the fraction of the time it lasted
+      (``t_end / seconds``), so falling over early is worse than late, and a dive forward
+      does not pay.
+    * ``jitter``: a joint's rotation direction changes too often (the paper's guard against
+      exploiting numerical errors of the physics engine): per joint, each reversal of its
+      rotation (the joint has turned back by ``direction_hysteresis_rad`` from its last
+      extreme angle, so the wobble of a joint resting at its limit does not count) adds
+      1 to a counter that decays with a time constant of 1 s; more than
+      ``max_direction_changes_per_s`` ends the run.
+    * ``speed``: a part moves implausibly fast: the root faster than ``max_speed_m_s``, any
+      part turning faster than ``max_angular_speed_rad_s`` (both every step), or any part
+      faster than ``max_speed_m_s`` (read from Box2D every ``check_every`` steps).
+    * ``height``: the root rose more than ``max_rise_heights`` times the creature's drawn
+      height above where it started.
+    A ``jitter`` run scores like a ``flip`` (fitness at the end times the fraction of time it
+    lasted): random first-generation networks chatter, and a score that grows with the time
+    spent without chattering gives the evolution a way out. ``speed`` and ``height`` are
+    exploits of the simulation, not motion: such a run scores ``failure_score`` (0 m: as if
+    it had not moved).
+
+Reproducibility
+    Every individual is simulated in its own Box2D world, all stepped in lock-step (one
+    ``Step`` call per world per step). Box2D's floating-point results depend on a body's
+    position and on the order in which the broadphase finds contacts; with one world each,
+    an individual's world is the same bytes whatever else is in the batch, so its fitness
+    does not depend on the batch, its place in it, or the split across processes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections import deque
+from dataclasses import dataclass, field
+from itertools import repeat
+from typing import Any, Mapping
+
+import numpy as np
+import Box2D
+from Box2D import _Box2D
+
+# Unbound SWIG functions: calling them through ``map`` avoids a Python-level property lookup
+# per joint and per body in the inner loop (the bottleneck, not Box2D itself).
+_BODY_ANGLE = _Box2D.b2Body___GetAngle
+_BODY_POSITION = _Box2D.b2Body___GetPosition
+_BODY_CENTER = _Box2D.b2Body___GetWorldCenter
+_BODY_VELOCITY = _Box2D.b2Body___GetLinearVelocity
+_BODY_OMEGA = _Box2D.b2Body___GetAngularVelocity
+_BODY_TORQUE = _Box2D.b2Body_ApplyTorque
+_VEC_X = _Box2D.b2Vec2_x_get
+_VEC_Y = _Box2D.b2Vec2_y_get
+_SET_SPEED = _Box2D.b2RevoluteJoint___SetMotorSpeed
+_STEP = _Box2D.b2World_Step
+_POLYGON_RADIUS = Box2D.b2_polygonRadius
+
+CAUSES = ("completed", "flip", "jitter", "speed", "height")
+"""Names of how a run ended, indexed by the codes in :class:`Evaluation`.cause."""
+COMPLETED, FLIP, JITTER, SPEED, HEIGHT = range(len(CAUSES))
+
+DEFAULT_PHYSICS: dict[str, Any] = {
+    "steps_per_second": 60,
+    "gravity_m_s2": 9.81,
+    "velocity_iterations": 8,
+    "position_iterations": 3,
+    "density_kg_m2": 1.0,
+    "friction": 0.8,
+    "ground_friction": 0.8,
+    "restitution": 0.0,
+    "min_part_m": 0.02,
+    "self_collision": False,
+    "joint_range_rad": 1.0,
+    "motor_max_speed_rad_s": 6.0,
+    "motor_torque": 2.0,
+    "blob_gain": 5.0,
+}
+"""Physics settings (the config's ``physics`` section); see :func:`physics_settings`."""
+
+DEFAULT_EVOLUTION: dict[str, Any] = {
+    "optimizer": "CMA",
+    "population": 100,
+    "generations": 40,
+    "seconds": 15.0,
+    "control_every": 1,
+    "clock_hz": 0.0,
+    "pose_weight": 0.5,
+    "flip_limit_rad": 1.5707963267948966,
+    "max_direction_changes_per_s": 10.0,
+    "direction_hysteresis_rad": 0.05,
+    "max_speed_m_s": 10.0,
+    "max_angular_speed_rad_s": 30.0,
+    "max_rise_heights": 1.0,
+    "check_every": 15,
+    "failure_score": 0.0,
+    "ga_tournament": 3,
+    "ga_elite": 1,
+    "ga_crossover_probability": 0.7,
+    "ga_blx_alpha": 0.1,
+    "ga_mutation_sigma": 0.1,
+    "ga_mutation_probability": None,
+}
+"""Evolution settings (the config's ``evolution`` section); see :func:`evolution_settings`."""
+
+
+def _fill(defaults: Mapping[str, Any], given: Mapping[str, Any] | None, section: str) -> dict[str, Any]:
+    given = dict(given or {})
+    unknown = sorted(set(given) - set(defaults))
+    if unknown:
+        raise KeyError(f"unknown {section} setting(s): {', '.join(unknown)}")
+    merged = dict(defaults)
+    merged.update(given)
+    return merged
+
+
+def physics_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The ``physics`` settings with defaults filled in; an unknown key raises KeyError naming it."""
+    return _fill(DEFAULT_PHYSICS, given, "physics")
+
+
+def evolution_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The ``evolution`` settings with defaults filled in; an unknown key raises KeyError naming it."""
+    return _fill(DEFAULT_EVOLUTION, given, "evolution")
+
+
+def full_settings(settings: Mapping[str, Any] | None = None) -> dict[str, dict[str, Any]]:
+    """``{"physics": ..., "evolution": ...}`` with defaults filled in."""
+    settings = dict(settings or {})
+    unknown = sorted(set(settings) - {"physics", "evolution"})
+    if unknown:
+        raise KeyError(f"unknown settings section(s): {', '.join(unknown)}")
+    return {
+        "physics": physics_settings(settings.get("physics")),
+        "evolution": evolution_settings(settings.get("evolution")),
+    }
+
+
+# --------------------------------------------------------------------------------------
+# The body plan: pure geometry from the skeleton
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class Plan:
+    """A skeleton turned into world geometry (metres, radians, y up), ready to build in Box2D.
+
+    ``centres`` (B, 2) and ``angles`` (B,) are each bone's body position (its midpoint) and
+    direction (proximal to distal) at the start; ``polygons`` (B, 8, 2) are the part shapes in
+    body coordinates. Joint ``k`` connects ``joint_parent[k]`` (body A) to ``joint_child[k]``
+    (body B) at ``anchors[k]``. World = ((x_px - origin_px[0]) / ppm, (origin_px[1] - y_px) / ppm).
+    """
+
+    drawing: str
+    pixels_per_metre: float
+    origin_px: np.ndarray
+    centres: np.ndarray
+    angles: np.ndarray
+    lengths: np.ndarray
+    widths: np.ndarray
+    polygons: np.ndarray
+    root: int
+    joint_parent: np.ndarray
+    joint_child: np.ndarray
+    anchors: np.ndarray
+    height_m: float
+    body_length_m: float
+    masses: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    @property
+    def n_bones(self) -> int:
+        return len(self.lengths)
+
+    @property
+    def n_joints(self) -> int:
+        return len(self.joint_child)
+
+    @property
+    def is_blob(self) -> bool:
+        return self.n_joints == 0
+
+
+def _part_polygon(length: float, width: float) -> np.ndarray:
+    """An octagon approximating a capsule of total ``length`` and ``width`` (m), along local x."""
+    half_l, half_w = length / 2.0, width / 2.0
+    cap = min(half_w, half_l)
+    points = []
+    for sign in (1.0, -1.0):
+        centre = sign * (half_l - cap)
+        for degrees in (90.0, 30.0, -30.0, -90.0):
+            a = math.radians(degrees)
+            points.append((centre + sign * cap * math.cos(a), sign * half_w * math.sin(a)))
+    return np.asarray(points, dtype=float)
+
+
+def plan_creature(skeleton: Mapping[str, Any], physics: Mapping[str, Any] | None = None) -> Plan:
+    """Turn a skeleton document (pixels, y down) into a :class:`Plan` (metres, y up) on the ground."""
+    physics = physics_settings(physics)
+    ppm = float(skeleton["pixels_per_metre"])
+    joints = {j["id"]: (float(j["x"]), float(j["y"])) for j in skeleton["joints"]}
+    bones = skeleton["bones"]
+    min_part = float(physics["min_part_m"])
+    px = np.array([[joints[b["joints"][0]], joints[b["joints"][1]]] for b in bones])  # (B, 2, 2)
+    world = np.stack([px[..., 0] / ppm, -px[..., 1] / ppm], axis=-1)
+    start, end = world[:, 0], world[:, 1]
+    centres = (start + end) / 2.0
+    direction = end - start
+    angles = np.arctan2(direction[:, 1], direction[:, 0])
+    lengths = np.maximum(np.hypot(direction[:, 0], direction[:, 1]), min_part)
+    widths = np.maximum(np.array([float(b["width"]) for b in bones]) / ppm, min_part)
+    polygons = np.stack([_part_polygon(l, w) for l, w in zip(lengths, widths)])
+    cos, sin = np.cos(angles)[:, None], np.sin(angles)[:, None]
+    world_vertices = np.stack(
+        [centres[:, None, 0] + cos * polygons[..., 0] - sin * polygons[..., 1],
+         centres[:, None, 1] + sin * polygons[..., 0] + cos * polygons[..., 1]], axis=-1)
+    areas = lengths * widths
+    com_x = float(np.sum(areas * centres[:, 0]) / np.sum(areas))
+    # Box2D polygons carry a skin of b2_polygonRadius: the skin, not the vertex, touches.
+    shift = np.array([-com_x, -world_vertices[..., 1].min() + _POLYGON_RADIUS])
+    centres = centres + shift
+    world_vertices = world_vertices + shift
+    root = int(skeleton["root_bone"])
+    children = [b["id"] for b in bones if b["parent"] is not None]
+    joint_parent = np.array([bones[c]["parent"] for c in children], dtype=int)
+    joint_child = np.array(children, dtype=int)
+    anchors = (start[joint_child] + shift) if children else np.zeros((0, 2))
+    origin_px = np.array([-shift[0] * ppm, shift[1] * ppm])  # pixel that maps to world (0, 0)
+    extent = world_vertices.reshape(-1, 2)
+    return Plan(
+        drawing=str(skeleton.get("drawing", "")),
+        pixels_per_metre=ppm,
+        origin_px=origin_px,
+        centres=centres,
+        angles=angles,
+        lengths=lengths,
+        widths=widths,
+        polygons=polygons,
+        root=root,
+        joint_parent=joint_parent,
+        joint_child=joint_child,
+        anchors=np.asarray(anchors, dtype=float).reshape(-1, 2),
+        height_m=float(extent[:, 1].max() - extent[:, 1].min()),
+        body_length_m=float(extent[:, 0].max() - extent[:, 0].min()),
+        masses=areas * float(physics["density_kg_m2"]),
+    )
+
+
+# --------------------------------------------------------------------------------------
+# The controller network
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Layout:
+    """The controller network's shape: inputs (without bias), hidden units, outputs."""
+
+    n_inputs: int
+    n_hidden: int
+    n_outputs: int
+
+    @property
+    def n_weights(self) -> int:
+        return (self.n_inputs + 1) * self.n_hidden + (self.n_hidden + 1) * self.n_outputs
+
+    def as_dict(self) -> dict[str, int]:
+        return {"n_inputs": self.n_inputs, "n_hidden": self.n_hidden, "n_outputs": self.n_outputs}
+
+
+POSE_INPUTS = 5  # root angle, root height, root vx, root vy, root angular velocity
+
+
+def network_layout(plan: Plan, evolution: Mapping[str, Any] | None = None) -> Layout:
+    """The layout of ``plan``'s controller: J joint angles + 5 pose inputs (+2 clock) -> J -> J."""
+    evolution = evolution_settings(evolution)
+    n_out = max(plan.n_joints, 1)
+    n_in = plan.n_joints + POSE_INPUTS + (2 if evolution["clock_hz"] > 0 else 0)
+    return Layout(n_in, n_out, n_out)
+
+
+def unpack_genomes(genomes: np.ndarray, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
+    """Split genomes (N, n_weights) into W1 (N, n_inputs+1, hidden) and W2 (N, hidden+1, outputs).
+
+    The last row of each matrix multiplies the constant 1 (the bias).
+    """
+    genomes = np.asarray(genomes, dtype=float)
+    if genomes.ndim == 1:
+        genomes = genomes[None]
+    if genomes.shape[1] != layout.n_weights:
+        raise ValueError(f"genome has {genomes.shape[1]} weights, layout needs {layout.n_weights}")
+    n1 = (layout.n_inputs + 1) * layout.n_hidden
+    w1 = genomes[:, :n1].reshape(-1, layout.n_inputs + 1, layout.n_hidden)
+    w2 = genomes[:, n1:].reshape(-1, layout.n_hidden + 1, layout.n_outputs)
+    return w1, w2
+
+
+def network_outputs(inputs: np.ndarray, w1: np.ndarray, w2: np.ndarray) -> np.ndarray:
+    """Evaluate the whole population's networks at once: inputs (N, I) -> outputs in [-1, 1] (N, O)."""
+    hidden = np.tanh(np.matmul(inputs[:, None, :], w1[:, :-1])[:, 0] + w1[:, -1])
+    return np.tanh(np.matmul(hidden[:, None, :], w2[:, :-1])[:, 0] + w2[:, -1])
+
+
+# --------------------------------------------------------------------------------------
+# Box2D worlds
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class Built:
+    """One individual's Box2D world with its bodies (bone order) and joints (plan order)."""
+
+    world: Any
+    bodies: list
+    joints: list
+
+
+def build_world(plan: Plan, physics: Mapping[str, Any] | None = None) -> Built:
+    """Create a fresh Box2D world holding the ground and ``plan``'s creature, as drawn."""
+    physics = physics_settings(physics)
+    world = Box2D.b2World(gravity=(0.0, -float(physics["gravity_m_s2"])), doSleep=False)
+    ground = world.CreateStaticBody(position=(0.0, 0.0))
+    ground.CreateEdgeFixture(vertices=[(-1000.0, 0.0), (1000.0, 0.0)],
+                             friction=float(physics["ground_friction"]))
+    self_collide = bool(physics["self_collision"])
+    bodies = []
+    for b in range(plan.n_bones):
+        body = world.CreateDynamicBody(position=tuple(plan.centres[b]), angle=float(plan.angles[b]))
+        fixture = Box2D.b2FixtureDef(
+            shape=Box2D.b2PolygonShape(vertices=[tuple(v) for v in plan.polygons[b]]),
+            density=float(physics["density_kg_m2"]),
+            friction=float(physics["friction"]),
+            restitution=float(physics["restitution"]),
+        )
+        # A negative shared group never collides within itself; the ground's group is 0.
+        fixture.filter.groupIndex = 0 if self_collide else -1
+        body.CreateFixture(fixture)
+        bodies.append(body)
+    weight = sum(body.mass for body in bodies) * float(physics["gravity_m_s2"])
+    joints = []
+    for k in range(plan.n_joints):
+        child = int(plan.joint_child[k])
+        joints.append(world.CreateRevoluteJoint(
+            bodyA=bodies[int(plan.joint_parent[k])],
+            bodyB=bodies[child],
+            anchor=tuple(plan.anchors[k]),
+            collideConnected=False,
+            enableLimit=True,
+            lowerAngle=-float(physics["joint_range_rad"]),
+            upperAngle=float(physics["joint_range_rad"]),
+            enableMotor=True,
+            motorSpeed=0.0,
+            maxMotorTorque=float(physics["motor_torque"]) * weight * float(plan.lengths[child]),
+        ))
+    return Built(world, bodies, joints)
+
+
+def creature_weight(plan: Plan, physics: Mapping[str, Any] | None = None) -> float:
+    """The creature's weight in newtons as Box2D computes it (polygon areas x density x g)."""
+    built = build_world(plan, physics)
+    return sum(b.mass for b in built.bodies) * float(physics_settings(physics)["gravity_m_s2"])
+
+
+# --------------------------------------------------------------------------------------
+# The batched simulation
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class Evaluation:
+    """What became of each individual of a batch (arrays of length N).
+
+    ``fitness`` (m, see the module docstring), ``distance`` (signed centre-of-mass
+    displacement, m), ``pose_factor`` (in (0, 1]), ``cause`` (index into :data:`CAUSES`),
+    ``end_time`` (s at which the run ended; ``seconds`` if it completed), ``steps``
+    (physics steps simulated).
+    """
+
+    fitness: np.ndarray
+    distance: np.ndarray
+    pose_factor: np.ndarray
+    cause: np.ndarray
+    end_time: np.ndarray
+    steps: np.ndarray
+
+    @staticmethod
+    def concatenate(parts: list["Evaluation"]) -> "Evaluation":
+        return Evaluation(*(np.concatenate([getattr(p, f) for p in parts]) for f in
+                            ("fitness", "distance", "pose_factor", "cause", "end_time", "steps")))
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    return (angle + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def simulate(
+    plan: Plan,
+    genomes: np.ndarray,
+    settings: Mapping[str, Any] | None = None,
+    seconds: float | None = None,
+    *,
+    stop_on_early_end: bool = True,
+    record_every: int = 0,
+    motors: bool = True,
+) -> tuple[Evaluation, dict[str, np.ndarray] | None]:
+    """Simulate a batch of genomes (N, n_weights) on ``plan``, one Box2D world each, in lock-step.
+
+    ``settings`` is ``{"physics": ..., "evolution": ...}``; ``seconds`` defaults to
+    ``evolution.seconds``. Returns the :class:`Evaluation` and, if ``record_every`` > 0, a
+    recording of every ``record_every``-th step (including step 0): ``time`` (F,) s,
+    ``positions`` (F, N, B, 2) m and ``angles`` (F, N, B) rad of every bone's body. With
+    ``stop_on_early_end=False`` ended individuals keep moving (for replays); their score is
+    still the one at the moment they ended. ``motors=False`` gives the joints no torque
+    (a passive body), for tests.
+
+    Per step, the whole batch's state is read from Box2D with one ``map`` per quantity
+    (body angles, root positions), the networks run as one batched numpy product, the
+    motor speeds are written with one ``map``, and every world still running is stepped.
+    Individuals that ended early are no longer stepped.
+    """
+    settings = full_settings(settings)
+    physics, evolution = settings["physics"], settings["evolution"]
+    seconds = float(evolution["seconds"] if seconds is None else seconds)
+    layout = network_layout(plan, evolution)
+    w1, w2 = unpack_genomes(genomes, layout)
+    n = len(w1)
+    dt = 1.0 / float(physics["steps_per_second"])
+    n_steps = int(round(seconds * float(physics["steps_per_second"])))
+    vel_iter, pos_iter = int(physics["velocity_iterations"]), int(physics["position_iterations"])
+    control_every = max(int(evolution["control_every"]), 1)
+    check_every = max(int(evolution["check_every"]), 1)
+    clock = float(evolution["clock_hz"])
+    max_speed = float(evolution["max_speed_m_s"])
+    max_turn = float(evolution["max_angular_speed_rad_s"]) * dt  # per step
+    n_b, n_j, root = plan.n_bones, plan.n_joints, plan.root
+    max_rise = float(evolution["max_rise_heights"]) * plan.height_m
+    flip_limit = math.inf if plan.is_blob else float(evolution["flip_limit_rad"])
+    max_changes = float(evolution["max_direction_changes_per_s"])
+    hysteresis = float(evolution["direction_hysteresis_rad"])
+    decay = math.exp(-dt / 1.0)
+    motor_speed = float(physics["motor_max_speed_rad_s"])
+
+    builts = [build_world(plan, physics) for _ in range(n)]
+    if not motors:
+        for built in builts:
+            for joint in built.joints:
+                joint.maxMotorTorque = 0.0
+    masses = np.array([b.mass for b in builts[0].bodies]) if n else np.zeros(n_b)
+    weight = float(masses.sum()) * float(physics["gravity_m_s2"])
+    blob_tau = float(physics["motor_torque"]) * weight * float(plan.lengths[root]) if motors else 0.0
+    blob_gain = float(physics["blob_gain"]) * weight * float(plan.lengths[root])
+
+    # Features from body angles: the joint angles (child - parent) and the root's angle, each
+    # minus its value as drawn. Elementwise only (no BLAS product, whose rounding may depend
+    # on the batch size), so an individual's numbers do not depend on its batch.
+    child_of = np.append(plan.joint_child, root)
+    parent_of = plan.joint_parent
+    feature_rest = plan.angles[child_of].copy()
+    feature_rest[:n_j] -= plan.angles[parent_of]
+    y0 = float(plan.centres[root, 1])
+
+    com0 = _centres_of_mass(builts, range(n), masses)
+    cause = np.full(n, COMPLETED)
+    end_step = np.full(n, n_steps)
+    end_com = np.zeros((n, 2))
+    deviation_total = np.zeros((n, n_j + 1))
+
+    # State of the individuals still stepped (rows follow `ids`).
+    ids = np.arange(n)
+    scored = np.ones(n, dtype=bool)
+    prev_angles = np.repeat(plan.angles[None, :], n, 0)
+    prev_root = np.repeat(plan.centres[root][None, :], n, 0)
+    direction = np.zeros((n, n_j))
+    extreme = np.zeros((n, n_j))
+    changes = np.zeros((n, n_j))
+    deviation = np.zeros((n, n_j + 1))
+    n_in = layout.n_inputs
+    inputs = np.ones((n, n_in + 1))
+    hidden = np.ones((n, layout.n_hidden + 1))
+    blob_out = np.zeros(n)
+
+    recording = None
+    if record_every > 0:
+        n_frames = n_steps // record_every + 1
+        recording = {"time": np.arange(n_frames) * record_every * dt,
+                     "positions": np.zeros((n_frames, n, n_b, 2)), "angles": np.zeros((n_frames, n, n_b))}
+
+    def flat_lists(members):
+        return ([builts[i].world for i in members], [b for i in members for b in builts[i].bodies],
+                [builts[i].bodies[root] for i in members], [j for i in members for j in builts[i].joints])
+
+    worlds, bodies, roots, joints = flat_lists(ids)
+    m = n
+    for k in range(n_steps + 1):
+        angles = np.fromiter(map(_BODY_ANGLE, bodies), float, m * n_b).reshape(m, n_b)
+        positions = list(map(_BODY_POSITION, roots))
+        root_x = np.fromiter(map(_VEC_X, positions), float, m)
+        root_y = np.fromiter(map(_VEC_Y, positions), float, m)
+        if recording is not None and k % record_every == 0:
+            recording["angles"][k // record_every, ids] = angles
+            recording["positions"][k // record_every, ids] = _body_positions(builts, ids, n_b)
+        features = angles[:, child_of]  # (m, J + 1): joint angles, root turn
+        features[:, :n_j] -= angles[:, parent_of]
+        features -= feature_rest
+        turn = angles - prev_angles
+        vx = (root_x - prev_root[:, 0]) / dt
+        vy = (root_y - prev_root[:, 1]) / dt
+        prev_angles = angles
+        prev_root = np.stack([root_x, root_y], axis=1)
+        rise = root_y - y0
+
+        if k > 0:
+            q = features[:, :n_j]
+            if n_j:
+                # Direction reversals with hysteresis: a joint has turned back once it has moved
+                # back by `hysteresis` from its last extreme (a joint resting at a limit wobbles
+                # by less than that and does not count).
+                ext = np.where(direction > 0, np.maximum(extreme, q),
+                               np.where(direction < 0, np.minimum(extreme, q), extreme))
+                down = (direction >= 0) & (q < ext - hysteresis)
+                up = (direction <= 0) & (q > ext + hysteresis)
+                changes = changes * decay + ((down & (direction > 0)) | (up & (direction < 0)))
+                direction = np.where(down, -1.0, np.where(up, 1.0, direction))
+                extreme = np.where(down | up, q, ext)
+                # Summed per column over time; averaged over joints per individual at the end.
+                deviation += np.abs(features) * scored[:, None]
+            else:
+                deviation[:, 0] += np.abs(_wrap(features[:, 0])) * scored
+
+            fast = (vx * vx + vy * vy > max_speed * max_speed) | (np.abs(turn).max(axis=1) > max_turn)
+            if k % check_every == 0:
+                fast |= _max_body_speed(builts, ids) > max_speed
+            flipped = np.abs(features[:, n_j]) > flip_limit
+            high = rise > max_rise
+            jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
+            bad = (fast | flipped | high | jittery) & scored
+            if bad.any():
+                rule = np.where(fast, SPEED, np.where(high, HEIGHT, np.where(jittery, JITTER, FLIP)))
+                rows = np.flatnonzero(bad)
+                who = ids[rows]
+                cause[who] = rule[rows]
+                end_step[who] = k
+                end_com[who] = _centres_of_mass(builts, who, masses)
+                deviation_total[who] = deviation[rows]
+                scored[rows] = False
+                if stop_on_early_end:
+                    keep = scored
+                    ids, scored = ids[keep], scored[keep]
+                    (angles, features, root_y, vx, vy, turn, rise, prev_angles, prev_root, direction,
+                     extreme, changes, deviation, w1, w2, inputs, hidden, blob_out) = (
+                        a[keep] for a in (angles, features, root_y, vx, vy, turn, rise, prev_angles,
+                                          prev_root, direction, extreme, changes, deviation, w1, w2,
+                                          inputs, hidden, blob_out))
+                    worlds, bodies, roots, joints = flat_lists(ids)
+                    m = len(ids)
+                    if m == 0:
+                        break
+        if k == n_steps:
+            break
+
+        if k % control_every == 0:
+            inputs[:, :n_j + 1] = features
+            inputs[:, n_j + 1] = rise
+            inputs[:, n_j + 2] = vx
+            inputs[:, n_j + 3] = vy
+            inputs[:, n_j + 4] = turn[:, root] / dt
+            if clock > 0:
+                phase = 2.0 * math.pi * clock * k * dt
+                inputs[:, n_j + 5] = math.sin(phase)
+                inputs[:, n_j + 6] = math.cos(phase)
+            hidden[:, :-1] = np.tanh(np.matmul(inputs[:, None, :], w1)[:, 0])
+            out = np.tanh(np.matmul(hidden[:, None, :], w2)[:, 0])
+            if n_j:
+                deque(map(_SET_SPEED, joints, (out * motor_speed).ravel().tolist()), maxlen=0)
+            else:
+                blob_out = out[:, 0] * motor_speed
+        if not n_j:
+            actual = np.fromiter(map(_BODY_OMEGA, roots), float, m)
+            torque = np.clip(blob_gain * (blob_out - actual), -blob_tau, blob_tau)
+            deque(map(_BODY_TORQUE, roots, torque.tolist(), repeat(True, m)), maxlen=0)
+        deque(map(_STEP, worlds, repeat(dt, m), repeat(vel_iter, m), repeat(pos_iter, m)), maxlen=0)
+
+    finished = cause == COMPLETED
+    if finished.any():
+        rows = np.flatnonzero(np.isin(ids, np.flatnonzero(finished)))
+        end_com[ids[rows]] = _centres_of_mass(builts, ids[rows], masses)
+        deviation_total[ids[rows]] = deviation[rows]
+    distance = end_com[:, 0] - com0[:, 0]
+    per_step = deviation_total / np.maximum(end_step, 1)[:, None]
+    mean_dev = np.array([float(np.mean(row[:n_j])) if n_j else 0.0 for row in per_step]) + per_step[:, n_j]
+    pose_factor = np.exp(-float(evolution["pose_weight"]) * mean_dev)
+    fitness = np.abs(distance) * pose_factor
+    partial = (cause == FLIP) | (cause == JITTER)
+    fitness[partial] *= end_step[partial] / max(n_steps, 1)
+    failed = (cause == SPEED) | (cause == HEIGHT)
+    fitness[failed] = float(evolution["failure_score"])
+    evaluation = Evaluation(fitness, distance, pose_factor, cause, end_step * dt, end_step.copy())
+    return evaluation, recording
+
+
+def _centres_of_mass(builts: list[Built], members, masses: np.ndarray) -> np.ndarray:
+    """Centre of mass (m) of each listed individual's creature, (len(members), 2)."""
+    members = list(members)
+    out = np.zeros((len(members), 2))
+    for row, i in enumerate(members):
+        centres = np.array([tuple(_BODY_CENTER(b)) for b in builts[i].bodies])
+        out[row] = masses @ centres / masses.sum()
+    return out
+
+
+def _body_positions(builts: list[Built], members, n_b: int) -> np.ndarray:
+    vectors = [_BODY_POSITION(b) for i in members for b in builts[i].bodies]
+    x = np.fromiter(map(_VEC_X, vectors), float, len(vectors))
+    y = np.fromiter(map(_VEC_Y, vectors), float, len(vectors))
+    return np.stack([x, y], axis=1).reshape(len(members), n_b, 2)
+
+
+def _max_body_speed(builts: list[Built], members) -> np.ndarray:
+    """Fastest part's linear speed (m/s) of each listed individual."""
+    members = list(members)
+    vectors = [_BODY_VELOCITY(b) for i in members for b in builts[i].bodies]
+    x = np.fromiter(map(_VEC_X, vectors), float, len(vectors))
+    y = np.fromiter(map(_VEC_Y, vectors), float, len(vectors))
+    return np.hypot(x, y).reshape(len(members), -1).max(axis=1)
+
+
+def evaluate(plan: Plan, genomes: np.ndarray, settings: Mapping[str, Any] | None = None,
+             seconds: float | None = None) -> Evaluation:
+    """Fitness and early ends of a batch of genomes (see :func:`simulate`)."""
+    return simulate(plan, genomes, settings, seconds)[0]
+
+
+def replay(
+    skeleton: Mapping[str, Any],
+    genome: np.ndarray,
+    settings: Mapping[str, Any] | None = None,
+    seconds: float | None = None,
+    fps: float = 30.0,
+) -> dict[str, Any]:
+    """Replay one genome and return each bone's transform per frame.
+
+    Frames are taken every ``steps_per_second / fps`` physics steps (which must be a whole
+    number; 60 steps/s allows fps 60, 30, 20, 15, 12, 10, ...). The creature keeps moving after
+    an early-end rule fires (``end_time`` and ``cause`` say when and why the evolution would
+    have stopped it). Returns a dict:
+
+    * ``time`` (F,) s; ``positions`` (F, B, 2) m, each bone's midpoint in the world (y up);
+      ``angles`` (F, B) rad, each bone's direction (proximal to distal, counter-clockwise);
+    * ``positions_px`` (F, B, 2) and ``angles_px`` (F, B): the same in the drawing's pixel frame
+      (y down; ``angles_px`` clockwise as seen on screen), so a bone's pixels move by the rigid
+      motion taking (``positions_px[0]``, ``angles_px[0]``) to frame f's;
+    * ``fitness``, ``distance`` (m), ``cause`` (name), ``end_time`` (s), ``pixels_per_metre``,
+      ``origin_px`` (the pixel at world (0, 0)), ``ground_y_px`` (the ground's row).
+    """
+    settings = full_settings(settings)
+    plan = plan_creature(skeleton, settings["physics"])
+    steps_per_frame = float(settings["physics"]["steps_per_second"]) / float(fps)
+    if abs(steps_per_frame - round(steps_per_frame)) > 1e-9 or steps_per_frame < 1:
+        raise ValueError(f"fps {fps} does not divide steps_per_second {settings['physics']['steps_per_second']}")
+    evaluation, recording = simulate(plan, np.asarray(genome, float)[None], settings, seconds,
+                                     stop_on_early_end=False, record_every=int(round(steps_per_frame)))
+    positions = recording["positions"][:, 0]
+    angles = recording["angles"][:, 0]
+    ppm = plan.pixels_per_metre
+    positions_px = np.stack([plan.origin_px[0] + positions[..., 0] * ppm,
+                             plan.origin_px[1] - positions[..., 1] * ppm], axis=-1)
+    return {
+        "time": recording["time"],
+        "positions": positions,
+        "angles": angles,
+        "positions_px": positions_px,
+        "angles_px": -angles,
+        "fitness": float(evaluation.fitness[0]),
+        "distance": float(evaluation.distance[0]),
+        "cause": CAUSES[int(evaluation.cause[0])],
+        "end_time": float(evaluation.end_time[0]),
+        "pixels_per_metre": ppm,
+        "origin_px": plan.origin_px.copy(),
+        "ground_y_px": float(plan.origin_px[1]),
+    }
+
+
+def settings_json(settings: Mapping[str, Any]) -> str:
+    """The full settings as canonical JSON (sorted keys), as stored in genome files."""
+    return json.dumps(full_settings(settings), sort_keys=True, separators=(",", ":"))
+
+
+# --------------------------------------------------------------------------------------
+# Example creatures (for tests, benchmarks and demos; real ones come from skeletonize_drawing)
+# --------------------------------------------------------------------------------------
+
+
+def skeleton_from_points(drawing: str, points: list[tuple[float, float]], edges: list[tuple[int, int]],
+                         root_edge: int, widths: list[float] | float = 12.0,
+                         character_height_m: float = 1.0, height_px: float | None = None) -> dict[str, Any]:
+    """A skeleton document from joint pixels (x right, y down) and undirected bones.
+
+    Bones are oriented away from ``edges[root_edge]`` (whose first point counts as the one
+    nearer the centre); ``pixels_per_metre`` makes the points' height ``character_height_m``.
+    """
+    widths = [float(widths)] * len(edges) if np.isscalar(widths) else [float(w) for w in widths]
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    if height_px is None:
+        height_px = max(max(ys) - min(ys), 1.0)
+    oriented: dict[int, tuple[int, int, int | None]] = {root_edge: (*edges[root_edge], None)}
+    frontier = [root_edge]
+    while frontier:
+        current = frontier.pop(0)
+        a, b, _ = oriented[current]
+        for e, (u, v) in enumerate(edges):
+            if e in oriented:
+                continue
+            for shared in (a, b):
+                if shared in (u, v):
+                    other = v if u == shared else u
+                    oriented[e] = (shared, other, current)
+                    frontier.append(e)
+                    break
+    bones = []
+    for e in range(len(edges)):
+        a, b, parent = oriented[e]
+        length = math.hypot(points[b][0] - points[a][0], points[b][1] - points[a][1])
+        bones.append({"id": e, "joints": [a, b], "parent": parent, "length": length, "width": widths[e]})
+    degree = [sum(i in edge for edge in edges) for i in range(len(points))]
+    return {
+        "format": "doodlewalk.skeleton/1",
+        "drawing": drawing,
+        "image": {"width": int(max(xs) + 40), "height": int(max(ys) + 40)},
+        "pixels_per_metre": height_px / character_height_m,
+        "character_height_m": character_height_m,
+        "joints": [{"id": i, "x": float(x), "y": float(y), "degree": degree[i]} for i, (x, y) in enumerate(points)],
+        "bones": bones,
+        "root_bone": root_edge,
+    }
+
+
+def example_skeleton(kind: str) -> dict[str, Any]:
+    """A small drawn creature: ``stick`` (8 bones), ``quadruped`` (6), ``twelve`` (12), ``blob`` (1)."""
+    if kind == "stick":
+        points = [(100, 130), (100, 60), (100, 20), (85, 180), (115, 180), (80, 230), (122, 230),
+                  (65, 110), (135, 110)]
+        edges = [(0, 1), (1, 2), (0, 3), (3, 5), (0, 4), (4, 6), (1, 7), (1, 8)]
+        return skeleton_from_points("stick", points, edges, 0, [20, 24, 12, 10, 12, 10, 8, 8])
+    if kind == "quadruped":
+        points = [(60, 80), (160, 80), (185, 55), (65, 140), (90, 140), (135, 140), (160, 140)]
+        edges = [(0, 1), (1, 2), (0, 3), (0, 4), (1, 5), (1, 6)]
+        return skeleton_from_points("quadruped", points, edges, 0, [30, 20, 12, 12, 12, 12])
+    if kind == "twelve":
+        points = [(60, 90), (160, 90), (180, 65), (200, 55), (30, 75),
+                  (55, 125), (50, 160), (75, 125), (80, 160), (150, 125), (145, 160), (170, 125), (178, 160)]
+        edges = [(0, 1), (1, 2), (2, 3), (0, 4), (0, 5), (5, 6), (0, 7), (7, 8),
+                 (1, 9), (9, 10), (1, 11), (11, 12)]
+        return skeleton_from_points("twelve", points, edges, 0, [28, 14, 18, 8, 11, 9, 11, 9, 11, 9, 11, 9])
+    if kind == "blob":
+        return skeleton_from_points("blob", [(60, 70), (140, 80)], [(0, 1)], 0, [70], height_px=100.0)
+    raise ValueError(f"unknown example creature {kind!r}")

@@ -1,0 +1,348 @@
+"""Evolve a walking controller for one drawing's creature (stage ``evolve_controller``).
+
+Input ``results/{drawing}/skeleton.json``; output ``results/{drawing}/seed{seed}/genome.npz``.
+An optimizer (nevergrad's, or :class:`GeneticAlgorithm`, the paper's revonet set-up) asks
+for a population of genomes (controller weights), the whole population is simulated at once
+(:mod:`doodlewalk.creature`, split over ``threads`` processes), and the optimizer is told the
+fitnesses (it minimises ``-fitness``), for ``evolution.generations`` generations.
+
+The genome NPZ holds, in this order: ``weights`` (the best genome found, float64),
+``layout`` (JSON: n_inputs, n_hidden, n_outputs), ``settings`` (JSON of the full settings
+used), ``drawing``, ``seed``, ``optimizer``, per generation ``best_fitness``, ``mean_fitness``,
+``median_fitness`` (m) and ``early_ends`` (generations x causes, counts) with
+``early_end_causes`` (the cause names), ``best_generation``, ``best_distance_m`` (signed),
+``body_length_m``, and last ``wall_time_s``. The file is written deterministically (stored
+zip members with a fixed timestamp), so two runs with the same inputs give byte-identical
+members except ``wall_time_s``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import multiprocessing
+import sys
+import time
+import zipfile
+from pathlib import Path
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from doodlewalk import creature
+from doodlewalk.artifacts import atomic_path, read_skeleton
+
+# --------------------------------------------------------------------------------------
+# Optimizers: one ask/tell interface over whole populations
+# --------------------------------------------------------------------------------------
+
+
+class GeneticAlgorithm:
+    """The paper's genetic algorithm (revonet 0.2's set-up), as a population ask/tell optimizer.
+
+    Genes of the first generation are drawn from N(0, 1). Each next generation keeps the
+    ``elite`` best individuals unchanged; every other child comes from two parents chosen by
+    tournaments of ``tournament`` individuals, crossed over with BLX-alpha (each gene uniform in
+    [lo - alpha d, hi + alpha d], d = hi - lo) with probability ``crossover_probability``
+    (otherwise a copy of the first parent), then each gene mutated with probability
+    ``mutation_probability`` (default 1 / n genes) by adding N(0, ``mutation_sigma``).
+    Fitness is maximised.
+    """
+
+    def __init__(self, dimension: int, population: int, seed: int, *, tournament: int = 3, elite: int = 1,
+                 crossover_probability: float = 0.7, blx_alpha: float = 0.1, mutation_sigma: float = 0.1,
+                 mutation_probability: float | None = None) -> None:
+        self.dimension, self.population = int(dimension), int(population)
+        self.rng = np.random.default_rng(seed)
+        self.tournament, self.elite = int(tournament), int(elite)
+        self.crossover_probability, self.blx_alpha = float(crossover_probability), float(blx_alpha)
+        self.mutation_sigma = float(mutation_sigma)
+        self.mutation_probability = (1.0 / self.dimension if mutation_probability is None
+                                     else float(mutation_probability))
+        self._genomes = self.rng.standard_normal((self.population, self.dimension))
+
+    def ask(self) -> np.ndarray:
+        """The current population, (population, dimension)."""
+        return self._genomes.copy()
+
+    def tell(self, genomes: np.ndarray, fitness: np.ndarray) -> None:
+        """Breed the next population from ``genomes`` and their ``fitness`` (higher is better)."""
+        genomes, fitness = np.asarray(genomes, float), np.asarray(fitness, float)
+        order = np.argsort(-fitness, kind="stable")
+        children = [genomes[i] for i in order[: self.elite]]
+        while len(children) < self.population:
+            a, b = self._pick(fitness), self._pick(fitness)
+            if self.rng.random() < self.crossover_probability:
+                lo, hi = np.minimum(genomes[a], genomes[b]), np.maximum(genomes[a], genomes[b])
+                spread = self.blx_alpha * (hi - lo)
+                child = self.rng.uniform(lo - spread, hi + spread)
+            else:
+                child = genomes[a].copy()
+            mutate = self.rng.random(self.dimension) < self.mutation_probability
+            child = child + mutate * self.rng.normal(0.0, self.mutation_sigma, self.dimension)
+            children.append(child)
+        self._genomes = np.stack(children)
+
+    def _pick(self, fitness: np.ndarray) -> int:
+        entrants = self.rng.integers(0, len(fitness), self.tournament)
+        return int(entrants[np.argmax(fitness[entrants])])
+
+
+class NevergradPopulation:
+    """A nevergrad optimizer driven a whole population at a time (minimises -fitness).
+
+    The parametrization is an unbounded array initialised at 0 with sigma 1, so the first
+    samples are N(0, 1) like the paper's genes; its random state is seeded from ``seed``.
+    """
+
+    def __init__(self, name: str, dimension: int, population: int, generations: int, seed: int) -> None:
+        import nevergrad as ng
+
+        parametrization = ng.p.Array(init=np.zeros(dimension)).set_mutation(sigma=1.0)
+        parametrization.random_state = np.random.RandomState(seed)
+        families = {
+            "CMA": lambda: ng.optimizers.ParametrizedCMA(popsize=population),
+            "DiagonalCMA": lambda: ng.optimizers.ParametrizedCMA(popsize=population, diagonal=True),
+            "DE": lambda: ng.optimizers.DifferentialEvolution(popsize=population),
+            "TwoPointsDE": lambda: ng.optimizers.DifferentialEvolution(popsize=population, crossover="twopoints"),
+        }
+        factory = families[name]() if name in families else ng.optimizers.registry[name]
+        self.optimizer = factory(parametrization=parametrization, budget=population * generations,
+                                 num_workers=population)
+        self.population = population
+        self._asked: list = []
+
+    def ask(self) -> np.ndarray:
+        self._asked = [self.optimizer.ask() for _ in range(self.population)]
+        return np.stack([np.asarray(c.value, dtype=float) for c in self._asked])
+
+    def tell(self, genomes: np.ndarray, fitness: np.ndarray) -> None:
+        for candidate, value in zip(self._asked, np.asarray(fitness, float)):
+            self.optimizer.tell(candidate, -float(value))
+        self._asked = []
+
+
+OPTIMIZERS = ("CMA", "DiagonalCMA", "DE", "TwoPointsDE", "GA")
+"""Optimizer names known here; any other name is looked up in nevergrad's registry."""
+
+
+def make_optimizer(name: str, dimension: int, evolution: Mapping[str, Any], seed: int):
+    """The optimizer ``name`` ("GA" is :class:`GeneticAlgorithm`, the rest nevergrad's)."""
+    if name == "GA":
+        return GeneticAlgorithm(
+            dimension, evolution["population"], seed, tournament=evolution["ga_tournament"],
+            elite=evolution["ga_elite"], crossover_probability=evolution["ga_crossover_probability"],
+            blx_alpha=evolution["ga_blx_alpha"], mutation_sigma=evolution["ga_mutation_sigma"],
+            mutation_probability=evolution["ga_mutation_probability"])
+    return NevergradPopulation(name, dimension, int(evolution["population"]), int(evolution["generations"]), seed)
+
+
+# --------------------------------------------------------------------------------------
+# Evaluating populations on several cores
+# --------------------------------------------------------------------------------------
+
+_WORKER: dict[str, Any] = {}
+
+
+def _worker_init(plan: creature.Plan, settings: dict) -> None:
+    _WORKER["plan"], _WORKER["settings"] = plan, settings
+
+
+def _worker_evaluate(genomes: np.ndarray) -> creature.Evaluation:
+    return creature.evaluate(_WORKER["plan"], genomes, _WORKER["settings"])
+
+
+class PopulationEvaluator:
+    """Evaluate populations of genomes, split into ``processes`` contiguous shares.
+
+    Each process steps its share's worlds in lock-step. Since every individual has its own
+    world, the split does not change any fitness. Use as a context manager (closes the pool).
+    """
+
+    def __init__(self, plan: creature.Plan, settings: Mapping[str, Any], processes: int = 1) -> None:
+        self.plan, self.settings = plan, creature.full_settings(settings)
+        self.processes = max(int(processes), 1)
+        self._pool = None
+        if self.processes > 1:
+            context = multiprocessing.get_context("fork")
+            self._pool = context.Pool(self.processes, initializer=_worker_init, initargs=(self.plan, self.settings))
+
+    def __call__(self, genomes: np.ndarray) -> creature.Evaluation:
+        genomes = np.asarray(genomes, dtype=float)
+        if self._pool is None or len(genomes) < 2:
+            return creature.evaluate(self.plan, genomes, self.settings)
+        shares = [s for s in np.array_split(genomes, self.processes) if len(s)]
+        return creature.Evaluation.concatenate(self._pool.map(_worker_evaluate, shares))
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.close()
+            self._pool.join()
+            self._pool = None
+
+    def __enter__(self) -> "PopulationEvaluator":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+# --------------------------------------------------------------------------------------
+# Evolution
+# --------------------------------------------------------------------------------------
+
+
+def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed: int, processes: int = 1,
+           log: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Evolve a controller for ``skeleton``; return the genome file's content (see the module docstring).
+
+    The same skeleton, settings and seed give the same result (except ``wall_time_s``),
+    whatever ``processes``.
+    """
+    started = time.perf_counter()
+    settings = creature.full_settings(settings)
+    evolution = settings["evolution"]
+    plan = creature.plan_creature(skeleton, settings["physics"])
+    layout = creature.network_layout(plan, evolution)
+    optimizer = make_optimizer(evolution["optimizer"], layout.n_weights, evolution, int(seed))
+    generations = int(evolution["generations"])
+    best, mean, median = np.zeros(generations), np.zeros(generations), np.zeros(generations)
+    ends = np.zeros((generations, len(creature.CAUSES)), dtype=np.int64)
+    best_weights, best_fitness, best_distance, best_generation = np.zeros(layout.n_weights), -np.inf, 0.0, -1
+    with PopulationEvaluator(plan, settings, processes) as evaluate_population:
+        for g in range(generations):
+            genomes = optimizer.ask()
+            result = evaluate_population(genomes)
+            optimizer.tell(genomes, result.fitness)
+            fitness = result.fitness
+            i = int(np.argmax(fitness))
+            best[g], mean[g], median[g] = fitness[i], fitness.mean(), np.median(fitness)
+            ends[g] = np.bincount(result.cause, minlength=len(creature.CAUSES))
+            if fitness[i] > best_fitness:
+                best_weights, best_fitness = genomes[i].copy(), float(fitness[i])
+                best_distance, best_generation = float(result.distance[i]), g
+            if log is not None:
+                counts = " ".join(f"{name}={ends[g, c]}" for c, name in enumerate(creature.CAUSES))
+                log(f"generation {g + 1}/{generations} best {best[g]:.4f} m mean {mean[g]:.4f} m "
+                    f"median {median[g]:.4f} m best-so-far {best_fitness:.4f} m ends {counts} "
+                    f"elapsed {time.perf_counter() - started:.1f} s")
+    return {
+        "weights": best_weights,
+        "layout": json.dumps(layout.as_dict(), sort_keys=True),
+        "settings": creature.settings_json(settings),
+        "drawing": str(skeleton.get("drawing", "")),
+        "seed": np.int64(seed),
+        "optimizer": str(evolution["optimizer"]),
+        "best_fitness": best,
+        "mean_fitness": mean,
+        "median_fitness": median,
+        "early_ends": ends,
+        "early_end_causes": np.array(creature.CAUSES),
+        "best_generation": np.int64(best_generation),
+        "best_distance_m": np.float64(best_distance),
+        "body_length_m": np.float64(plan.body_length_m),
+        "wall_time_s": np.float64(time.perf_counter() - started),
+    }
+
+
+GENOME_KEYS = ("weights", "layout", "settings", "drawing", "seed", "optimizer", "best_fitness", "mean_fitness",
+               "median_fitness", "early_ends", "early_end_causes", "best_generation", "best_distance_m",
+               "body_length_m", "wall_time_s")
+
+
+def npz_bytes(arrays: Mapping[str, Any], keys: Sequence[str] = GENOME_KEYS) -> bytes:
+    """An NPZ file's bytes, deterministic: members in ``keys`` order, stored, fixed timestamps.
+
+    ``np.load`` reads it like any ``np.savez`` file (strings become unicode arrays, no pickle).
+    """
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_STORED) as archive:
+        for key in keys:
+            member = io.BytesIO()
+            np.lib.format.write_array(member, np.asarray(arrays[key]), allow_pickle=False)
+            info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.external_attr = 0o644 << 16
+            archive.writestr(info, member.getvalue())
+    return buffer.getvalue()
+
+
+def write_genome(path: str | Path, genome: Mapping[str, Any]) -> None:
+    """Write the genome NPZ atomically and deterministically."""
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(npz_bytes(genome))
+
+
+def read_genome(path: str | Path) -> dict[str, Any]:
+    """Read a genome NPZ into a dict (JSON members decoded: ``layout``, ``settings``)."""
+    with np.load(path, allow_pickle=False) as data:
+        out = {key: data[key] for key in data.files}
+    out["layout"] = json.loads(str(out["layout"]))
+    out["settings"] = json.loads(str(out["settings"]))
+    return out
+
+
+# --------------------------------------------------------------------------------------
+# Entry points
+# --------------------------------------------------------------------------------------
+
+
+def evolve_file(skeleton_path: str | Path, genome_path: str | Path, settings: Mapping[str, Any] | None, seed: int,
+                processes: int, log_path: str | Path | None = None) -> dict[str, Any]:
+    """Read a skeleton, evolve, write the genome; log one line per generation (to a file or stderr)."""
+    skeleton = read_skeleton(skeleton_path)
+    handle = open(log_path, "w", encoding="utf-8") if log_path else None
+
+    def log(line: str) -> None:
+        print(line, file=handle or sys.stderr, flush=True)
+
+    try:
+        log(f"evolving {skeleton_path} seed {seed} on {processes} process(es)")
+        genome = evolve(skeleton, settings, seed, processes, log)
+        write_genome(genome_path, genome)
+        log(f"wrote {genome_path} in {float(genome['wall_time_s']):.1f} s")
+        return genome
+    finally:
+        if handle:
+            handle.close()
+
+
+def run(snakemake) -> None:
+    """Snakemake entry point (``script:`` directive)."""
+    evolve_file(snakemake.input.skeleton, snakemake.output.genome, dict(snakemake.params.settings),
+                int(snakemake.wildcards.seed), int(snakemake.threads), snakemake.log[0])
+
+
+def main(argv: Sequence[str]) -> None:
+    """Command-line entry point: ``evolve_controller.py SKELETON GENOME [--seed S] [--settings YAML]``."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("skeleton", help="results/{drawing}/skeleton.json")
+    parser.add_argument("genome", help="output genome NPZ")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, default=1, help="processes to simulate with")
+    parser.add_argument("--config", help="a config YAML whose physics and evolution sections are used")
+    parser.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                        help="override one setting, e.g. evolution.generations=5 (value parsed as YAML)")
+    parser.add_argument("--log", help="log file (default: stderr)")
+    args = parser.parse_args(argv)
+    import yaml
+
+    settings: dict[str, dict] = {"physics": {}, "evolution": {}}
+    if args.config:
+        with open(args.config, encoding="utf-8") as handle:
+            config = yaml.safe_load(handle) or {}
+        for section in settings:
+            settings[section].update(config.get(section) or {})
+    for item in args.set:
+        name, _, value = item.partition("=")
+        section, _, key = name.partition(".")
+        if section not in settings or not key:
+            parser.error(f"--set {item}: expected physics.KEY=VALUE or evolution.KEY=VALUE")
+        settings[section][key] = yaml.safe_load(value)
+    evolve_file(args.skeleton, args.genome, settings, args.seed, args.threads, args.log)
+
+
+if "snakemake" in globals():
+    run(snakemake)  # noqa: F821
+elif __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,0 +1,212 @@
+"""Tests of doodlewalk.creature: geometry, controller, batched simulation, fitness and early ends."""
+
+import math
+
+import numpy as np
+import pytest
+
+from doodlewalk import creature
+from doodlewalk.artifacts import check_skeleton_tree, validate
+
+KINDS = ("stick", "quadruped", "twelve", "blob")
+NO_RULES = {"evolution": {"max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9,
+                          "max_angular_speed_rad_s": 1e9, "flip_limit_rad": 1e9, "max_rise_heights": 1e9}}
+
+
+def skeleton(kind):
+    doc = creature.example_skeleton(kind)
+    validate(doc, "skeleton", "test")
+    check_skeleton_tree(doc, "test")
+    return doc
+
+
+def genomes(plan, n, seed=0, scale=1.0, settings=None):
+    layout = creature.network_layout(plan, (settings or {}).get("evolution"))
+    return np.random.default_rng(seed).normal(0.0, scale, (n, layout.n_weights))
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_examples_are_valid_skeletons(kind):
+    doc = skeleton(kind)
+    assert len(doc["bones"]) == {"stick": 8, "quadruped": 6, "twelve": 12, "blob": 1}[kind]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_plan_stands_on_the_ground_at_scale(kind):
+    doc = skeleton(kind)
+    plan = creature.plan_creature(doc)
+    built = creature.build_world(plan)
+    lowest = min((body.transform * v)[1] for body in built.bodies for v in body.fixtures[0].shape.vertices)
+    assert lowest == pytest.approx(creature.Box2D.b2_polygonRadius, abs=1e-6)
+    ppm = doc["pixels_per_metre"]
+    for bone, length in zip(doc["bones"], plan.lengths):
+        assert length == pytest.approx(max(bone["length"] / ppm, 0.02), rel=1e-6)
+    assert plan.n_joints == len(doc["bones"]) - 1
+    # Parts of one creature never collide with each other.
+    assert all(f.filterData.groupIndex < 0 for b in built.bodies for f in b.fixtures)
+
+
+def test_y_is_flipped_head_above_feet():
+    plan = creature.plan_creature(skeleton("stick"))
+    head, shin = plan.centres[1], plan.centres[3]  # bone 1: neck to head top; bone 3: a shin
+    assert head[1] > shin[1] + 0.5
+
+
+def test_pixel_frame_round_trip():
+    doc = skeleton("quadruped")
+    plan = creature.plan_creature(doc)
+    joint = doc["joints"][doc["bones"][2]["joints"][0]]
+    anchor_px = (plan.origin_px[0] + plan.anchors[1, 0] * plan.pixels_per_metre,
+                 plan.origin_px[1] - plan.anchors[1, 1] * plan.pixels_per_metre)
+    assert anchor_px == pytest.approx((joint["x"], joint["y"]))
+
+
+def test_unknown_setting_is_named():
+    with pytest.raises(KeyError, match="wobble"):
+        creature.full_settings({"physics": {"wobble": 1}})
+
+
+def test_network_shapes_and_range():
+    plan = creature.plan_creature(skeleton("twelve"))
+    layout = creature.network_layout(plan)
+    assert (layout.n_inputs, layout.n_hidden, layout.n_outputs) == (11 + 5, 11, 11)
+    assert creature.network_layout(plan, {"clock_hz": 1.0}).n_inputs == 18
+    w1, w2 = creature.unpack_genomes(genomes(plan, 4), layout)
+    x = np.hstack([np.random.default_rng(1).normal(size=(4, layout.n_inputs)), np.ones((4, 1))])
+    out = np.tanh(np.matmul(x[:, None], w1)[:, 0])
+    assert out.shape == (4, 11)
+    with pytest.raises(ValueError):
+        creature.unpack_genomes(np.zeros((1, 3)), layout)
+
+
+def test_body_without_driving_comes_to_rest():
+    """Zero weights: every motor holds its joint still (speed 0), so the body settles."""
+    plan = creature.plan_creature(skeleton("quadruped"))
+    still = np.zeros((1, creature.network_layout(plan).n_weights))
+    evaluation, rec = creature.simulate(plan, still, None, 3.0, record_every=6)
+    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+    last = rec["positions"][-3:, 0]
+    assert np.abs(np.diff(last, axis=0)).max() < 1e-4  # metres per 0.1 s: at rest
+    assert np.all(rec["positions"][-1, 0, :, 1] > 0)
+    assert evaluation.fitness[0] < 0.01
+
+
+def test_limp_body_stays_above_ground_and_bounded():
+    """Without motor torque the limbs are frictionless pendulums: they swing but nothing explodes."""
+    plan = creature.plan_creature(skeleton("stick"))
+    evaluation, rec = creature.simulate(plan, genomes(plan, 1), NO_RULES, 4.0, record_every=6, motors=False)
+    assert np.all(np.isfinite(rec["positions"]))
+    assert rec["positions"][..., 1].min() > -0.02
+    assert np.abs(evaluation.distance[0]) < 0.5
+
+
+@pytest.mark.parametrize("kind", ("stick", "twelve"))
+def test_alone_or_in_a_batch_gives_the_same_fitness(kind):
+    plan = creature.plan_creature(skeleton(kind))
+    batch = genomes(plan, 6, seed=3, scale=0.5)
+    together = creature.evaluate(plan, batch, None, 2.0)
+    reversed_ = creature.evaluate(plan, batch[::-1], None, 2.0)
+    for i in range(len(batch)):
+        alone = creature.evaluate(plan, batch[i:i + 1], None, 2.0)
+        assert alone.fitness[0] == together.fitness[i] == reversed_.fitness[len(batch) - 1 - i]
+        assert alone.cause[0] == together.cause[i]
+
+
+def rule_of(plan, settings, seconds=2.0, n=4, scale=1.0):
+    evaluation = creature.evaluate(plan, genomes(plan, n, scale=scale), settings, seconds)
+    return [creature.CAUSES[c] for c in evaluation.cause], evaluation
+
+
+def test_flip_ends_the_run_with_time_scaled_score():
+    plan = creature.plan_creature(skeleton("stick"))
+    settings = {"evolution": {**NO_RULES["evolution"], "flip_limit_rad": 0.05}}
+    causes, evaluation = rule_of(plan, settings)
+    assert "flip" in causes
+    i = causes.index("flip")
+    expected = abs(evaluation.distance[i]) * evaluation.pose_factor[i] * evaluation.end_time[i] / 2.0
+    assert evaluation.fitness[i] == pytest.approx(expected)
+    assert evaluation.end_time[i] < 2.0
+
+
+def test_jitter_ends_the_run():
+    plan = creature.plan_creature(skeleton("twelve"))
+    settings = {"evolution": {**NO_RULES["evolution"], "max_direction_changes_per_s": 1.0}}
+    causes, evaluation = rule_of(plan, settings, scale=2.0)
+    assert "jitter" in causes
+    i = causes.index("jitter")
+    assert evaluation.end_time[i] < 2.0
+
+
+def test_a_joint_resting_at_its_limit_is_not_jitter():
+    plan = creature.plan_creature(skeleton("quadruped"))
+    layout = creature.network_layout(plan)
+    w1, w2 = creature.unpack_genomes(np.zeros((1, layout.n_weights)), layout)
+    w1[0, -1, :] = 5.0  # hidden bias saturates: every joint pushes one way all the time
+    w2[0, :-1, :] = np.eye(layout.n_hidden)
+    genome = np.concatenate([w1.ravel(), w2.ravel()])[None]
+    settings = {"evolution": {**NO_RULES["evolution"], "max_direction_changes_per_s": 3.0}}
+    evaluation = creature.evaluate(plan, genome, settings, 3.0)
+    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+
+
+@pytest.mark.parametrize("key, value, expected", [
+    ("max_speed_m_s", 0.05, "speed"),
+    ("max_angular_speed_rad_s", 0.2, "speed"),
+    ("max_rise_heights", -1.0, "height"),
+])
+def test_implausible_motion_fails(key, value, expected):
+    plan = creature.plan_creature(skeleton("quadruped"))
+    settings = {"evolution": {**NO_RULES["evolution"], key: value, "failure_score": -1.0}}
+    causes, evaluation = rule_of(plan, settings, scale=1.0)
+    assert expected in causes
+    assert np.all(evaluation.fitness[np.array(causes) == expected] == -1.0)
+
+
+def test_speed_of_a_limb_checked_periodically():
+    plan = creature.plan_creature(skeleton("twelve"))
+    # The root may go fast, parts may spin: only the every-check_every read of all parts fires.
+    settings = {"evolution": {**NO_RULES["evolution"], "max_speed_m_s": 0.3, "check_every": 1}}
+    causes, _ = rule_of(plan, settings, scale=2.0)
+    assert "speed" in causes
+
+
+def test_fitness_is_distance_times_pose_factor():
+    plan = creature.plan_creature(skeleton("quadruped"))
+    causes, evaluation = rule_of(plan, NO_RULES, n=3)
+    assert causes == ["completed"] * 3
+    assert np.allclose(evaluation.fitness, np.abs(evaluation.distance) * evaluation.pose_factor)
+    assert np.all((evaluation.pose_factor > 0) & (evaluation.pose_factor <= 1))
+
+
+def test_blob_moves_without_crashing():
+    plan = creature.plan_creature(skeleton("blob"))
+    assert plan.is_blob and creature.network_layout(plan).n_outputs == 1
+    evaluation = creature.evaluate(plan, genomes(plan, 8, scale=2.0), None, 2.0)
+    assert np.all(np.isfinite(evaluation.fitness))
+    assert np.abs(evaluation.distance).max() > 0.05
+
+
+def test_replay_matches_evaluation_and_gives_frames():
+    doc = skeleton("stick")
+    plan = creature.plan_creature(doc)
+    genome = genomes(plan, 1, seed=5, scale=0.3)[0]
+    evaluation = creature.evaluate(plan, genome[None], None, 2.0)
+    frames = creature.replay(doc, genome, None, 2.0, fps=30)
+    assert frames["positions"].shape == (61, 8, 2) and frames["angles"].shape == (61, 8)
+    assert frames["fitness"] == evaluation.fitness[0]
+    assert frames["cause"] == creature.CAUSES[evaluation.cause[0]]
+    assert np.allclose(frames["positions"][0], plan.centres)
+    # Frame 0 in pixels is the drawing: each bone's midpoint between its two joints.
+    bone = doc["bones"][3]
+    a, b = (doc["joints"][j] for j in bone["joints"])
+    assert frames["positions_px"][0, 3] == pytest.approx(((a["x"] + b["x"]) / 2, (a["y"] + b["y"]) / 2))
+    assert math.isclose(frames["angles_px"][0, 3], math.atan2(b["y"] - a["y"], b["x"] - a["x"]), abs_tol=1e-6)
+    with pytest.raises(ValueError):
+        creature.replay(doc, genome, None, 1.0, fps=7)
+
+
+def test_clock_input_option():
+    plan = creature.plan_creature(skeleton("quadruped"))
+    settings = {"evolution": {"clock_hz": 1.5}}
+    evaluation = creature.evaluate(plan, genomes(plan, 2, settings=settings), settings, 1.0)
+    assert np.all(np.isfinite(evaluation.fitness))

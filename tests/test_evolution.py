@@ -1,0 +1,123 @@
+"""Tests of the evolve_controller and plot_fitness stages."""
+
+import json
+import zipfile
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+import evolve_controller as ec
+import plot_fitness
+from doodlewalk import creature
+from doodlewalk.artifacts import write_skeleton
+
+TINY = {"evolution": {"population": 6, "generations": 2, "seconds": 1.0}}
+
+
+@pytest.fixture()
+def skeleton_file(tmp_path):
+    path = tmp_path / "skeleton.json"
+    write_skeleton(path, creature.example_skeleton("quadruped"))
+    return path
+
+
+def test_ga_elitism_and_determinism():
+    def run(seed):
+        ga = ec.GeneticAlgorithm(5, 8, seed)
+        first = ga.ask()
+        fitness = -np.sum(first ** 2, axis=1)
+        ga.tell(first, fitness)
+        return first, fitness, ga.ask()
+
+    first, fitness, second = run(1)
+    assert first.shape == second.shape == (8, 5)
+    assert np.array_equal(second[0], first[np.argmax(fitness)])  # the elite survives unchanged
+    assert all(np.array_equal(a, b) for a, b in zip(run(1), run(1)))
+    assert not np.array_equal(run(1)[0], run(2)[0])
+
+
+def test_ga_improves_a_simple_function():
+    ga = ec.GeneticAlgorithm(4, 30, 0, mutation_probability=0.5)
+    for _ in range(30):
+        genomes = ga.ask()
+        ga.tell(genomes, -np.sum((genomes - 1.0) ** 2, axis=1))
+    assert np.max(-np.sum((ga.ask() - 1.0) ** 2, axis=1)) > -0.1
+
+
+@pytest.mark.parametrize("name", ec.OPTIMIZERS)
+def test_every_optimizer_asks_and_tells(name):
+    optimizer = ec.make_optimizer(name, 7, creature.evolution_settings({"population": 5, "generations": 2}), 3)
+    for _ in range(2):
+        genomes = optimizer.ask()
+        assert genomes.shape == (5, 7)
+        optimizer.tell(genomes, -np.abs(genomes).sum(axis=1))
+
+
+def members(path):
+    with zipfile.ZipFile(path) as archive:
+        return {info.filename: archive.read(info) for info in archive.infolist()}
+
+
+def test_same_inputs_give_the_same_bytes_except_wall_time(tmp_path, skeleton_file):
+    a, b, c = tmp_path / "a.npz", tmp_path / "b.npz", tmp_path / "c.npz"
+    ec.evolve_file(skeleton_file, a, TINY, 4, 1, tmp_path / "a.log")
+    ec.evolve_file(skeleton_file, b, TINY, 4, 1, tmp_path / "b.log")
+    ec.evolve_file(skeleton_file, c, TINY, 4, 2, tmp_path / "c.log")  # two processes
+    ma, mb, mc = members(a), members(b), members(c)
+    assert list(ma) == [f"{key}.npy" for key in ec.GENOME_KEYS]
+    for name in ma:
+        if name != "wall_time_s.npy":
+            assert ma[name] == mb[name] == mc[name], name
+    log = (tmp_path / "a.log").read_text().splitlines()
+    assert sum(line.startswith("generation ") for line in log) == 2
+
+
+def test_genome_file_content(tmp_path, skeleton_file):
+    path = tmp_path / "genome.npz"
+    ec.evolve_file(skeleton_file, path, TINY, 0, 1)
+    genome = ec.read_genome(path)
+    with np.load(path, allow_pickle=False) as data:  # a plain NPZ, no pickles
+        assert set(data.files) == set(ec.GENOME_KEYS)
+    plan = creature.plan_creature(creature.example_skeleton("quadruped"))
+    layout = creature.network_layout(plan)
+    assert genome["layout"] == layout.as_dict()
+    assert genome["weights"].shape == (layout.n_weights,)
+    assert genome["settings"] == creature.full_settings(TINY)
+    assert genome["best_fitness"].shape == genome["mean_fitness"].shape == (2,)
+    assert genome["early_ends"].sum(axis=1).tolist() == [6, 6]
+    assert list(genome["early_end_causes"]) == list(creature.CAUSES)
+    # The stored best genome scores its recorded best fitness when replayed.
+    replayed = creature.evaluate(plan, genome["weights"][None], genome["settings"])
+    assert replayed.fitness[0] == pytest.approx(genome["best_fitness"].max())
+
+
+def test_snakemake_and_command_line_entry_points(tmp_path, skeleton_file):
+    out = tmp_path / "seed7" / "genome.npz"
+    fake = SimpleNamespace(input=SimpleNamespace(skeleton=str(skeleton_file)),
+                           output=SimpleNamespace(genome=str(out)), params=SimpleNamespace(settings=TINY),
+                           wildcards=SimpleNamespace(seed="7"), threads=1, log=[str(tmp_path / "evolve.log")])
+    ec.run(fake)
+    assert int(ec.read_genome(out)["seed"]) == 7
+    cli = tmp_path / "cli.npz"
+    ec.main([str(skeleton_file), str(cli), "--seed", "7", "--set", "evolution.population=6",
+             "--set", "evolution.generations=2", "--set", "evolution.seconds=1.0"])
+    assert members(cli)["weights.npy"] == members(out)["weights.npy"]
+
+
+def test_unknown_optimizer_setting_is_named(skeleton_file, tmp_path):
+    with pytest.raises(KeyError, match="popsize"):
+        ec.evolve_file(skeleton_file, tmp_path / "x.npz", {"evolution": {"popsize": 3}}, 0, 1)
+
+
+def test_plot_fitness(tmp_path, skeleton_file):
+    paths = []
+    for seed in (1, 2):
+        paths.append(tmp_path / f"seed{seed}.npz")
+        ec.evolve_file(skeleton_file, paths[-1], TINY, seed, 1)
+    png = tmp_path / "fitness.png"
+    plot_fitness.main([str(png)] + [str(p) for p in paths])
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    curves = plot_fitness.fitness_curves(paths)
+    assert [c["label"] for c in curves] == ["seed 1", "seed 2"]
+    assert json.loads(json.dumps([c["best"].tolist() for c in curves]))
