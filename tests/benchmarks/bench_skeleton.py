@@ -1,0 +1,92 @@
+"""Benchmark of the skeletonization stage: limb-tip counts and speed.
+
+Usage: .venv/bin/python tests/benchmarks/bench_skeleton.py [GROUND_TRUTH_DIR]
+
+For every generated study drawing (``study/ground_truth/<name>.png`` with its
+``<name>.json`` giving ``n_limb_tips``) it reads the mask PNG, skeletonizes it
+and compares the number of skeleton end points (joints of degree 1) with the
+true limb-tip count. It prints one row per drawing (name, true tips, found
+tips, within one, bones, time in ms including reading the PNG) and a summary
+(fraction within one, mean and max time), then times a 4032x3024 mask (a
+ground-truth mask, or a synthetic stick figure when there is none, upscaled
+and written to a temporary PNG). Times are also given as a ratio to reading
+the PNG alone, the baseline measured in the same run. Not a test: it asserts
+nothing.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "scripts"))
+sys.path.insert(0, str(REPO / "tests"))
+
+import skeletonize_drawing as sk  # noqa: E402
+from doodlewalk.artifacts import read_mask  # noqa: E402
+
+SETTINGS = sk.SkeletonSettings()
+
+
+def timed(path: Path) -> tuple[dict, float, float]:
+    """Skeleton of the mask PNG at ``path``; total and read-only time in ms."""
+    start = time.perf_counter()
+    mask = read_mask(path)
+    read_ms = 1000 * (time.perf_counter() - start)
+    skeleton = sk.skeletonize(mask, SETTINGS, "bench")
+    return skeleton, 1000 * (time.perf_counter() - start), read_ms
+
+
+def tips(skeleton: dict) -> int:
+    return sum(j["degree"] == 1 for j in skeleton["joints"])
+
+
+def main(argv: list[str]) -> int:
+    folder = Path(argv[0]) if argv else REPO / "study" / "ground_truth"
+    items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
+    rows, times = [], []
+    sk.skeletonize(__import__("test_skeleton").stick_figure(), SETTINGS, "warm-up")  # imports, caches
+    print(f"{'drawing':32s} {'true':>4s} {'found':>5s} {'ok':>3s} {'bones':>5s} {'ms':>7s}")
+    for path in items:
+        truth = int(json.loads(path.with_suffix(".json").read_text())["n_limb_tips"])
+        skeleton, ms, _ = timed(path)
+        found = tips(skeleton)
+        ok = abs(found - truth) <= 1
+        rows.append(ok)
+        times.append(ms)
+        print(f"{path.stem:32s} {truth:4d} {found:5d} {'yes' if ok else 'NO':>3s} {len(skeleton['bones']):5d} {ms:7.1f}")
+    if rows:
+        print(f"\n{len(rows)} drawings: tips within one for {np.mean(rows):.0%}; "
+              f"time mean {np.mean(times):.1f} ms, max {np.max(times):.1f} ms (target <= 300 ms)")
+    else:
+        print(f"(no ground truth in {folder})")
+
+    source = items[0] if items else None
+    mask = read_mask(source) if source else __import__("test_skeleton").stick_figure()
+    ys, xs = np.nonzero(mask)
+    crop = mask[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1].astype(np.uint8) * 255
+    scale = min(2800 / crop.shape[0], 3800 / crop.shape[1])
+    big = cv2.resize(crop, None, fx=scale, fy=scale, interpolation=cv2.INTER_LINEAR)
+    canvas = np.zeros((3024, 4032), np.uint8)
+    canvas[100 : 100 + big.shape[0], 100 : 100 + big.shape[1]] = np.where(big > 127, 255, 0)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "big.png"
+        cv2.imwrite(str(path), canvas)
+        runs = [timed(path) for _ in range(3)]
+    ms = min(r[1] for r in runs)
+    read_ms = min(r[2] for r in runs)
+    print(f"4032x3024 mask ({source.stem if source else 'stick figure'} upscaled): {tips(runs[0][0])} tips, "
+          f"{len(runs[0][0]['bones'])} bones, {ms:.0f} ms best of 3 including reading "
+          f"(reading alone {read_ms:.0f} ms; ratio {ms / read_ms:.1f}x)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
