@@ -6,11 +6,12 @@ makes it work on real phone photos:
 
 1. Work on a copy whose longer side is ``working_size`` pixels (JPEGs are
    decoded at reduced DCT scale), so a 12-megapixel photo costs little.
-2. Flatten uneven lighting: estimate the paper's colour at every pixel with a
-   large max filter (ink is darker than paper), smoothed, and divide by it.
-3. Ink strength of a pixel is ``1 - min over R, G, B of (pixel / paper)``: gray
-   pencil, black marker and yellow crayon (whose blue channel is low) all stand
-   out, which plain gray does not give for yellow.
+2. Flatten uneven lighting: estimate the paper's whiteness at every pixel with
+   a large max filter (ink is less white than paper), smoothed, and divide by it.
+3. Ink strength of a pixel is ``1 - whiteness / paper's whiteness``, where
+   whiteness is the minimum over R, G, B of the pixel divided by the paper's
+   colour balance: gray pencil, black marker and yellow crayon (whose blue
+   channel is low) all stand out, which plain gray does not give for yellow.
 4. Model the paper's ink strength as a Gaussian (robust mean and spread: median
    and MAD) and keep pixels far from it, with hysteresis (weak pixels are kept
    when they touch strong ones), so faint strokes survive without speckle.
@@ -27,7 +28,6 @@ The upright photo's pixel frame (EXIF orientation applied) is the frame of
 every artifact. A photo with a real alpha channel uses it instead of steps 2-5.
 """
 
-from __future__ import annotations
 
 import argparse
 import logging
@@ -60,6 +60,8 @@ class ExtractionSettings:
     ink_floor_high, ink_floor_low: the same thresholds' lower bounds, in ink
         strength (0 = paper, 1 = black), so that a very clean page does not
         turn paper grain into ink.
+    stroke_edge_ratio: a pixel is ink only where its strength is at least this
+        fraction of the strongest ink nearby (a stroke's edge, as at half maximum).
     stroke_close_fraction: radius of the closing that joins broken strokes, as a
         fraction of the working copy's longer side.
     gap_fraction: widest gap between a stroke's end and another stroke that is
@@ -76,6 +78,8 @@ class ExtractionSettings:
     min_character_px: the same bound in full-resolution pixels.
     max_ink_fraction: a page where more than this fraction of pixels is ink has
         no clear character.
+    max_paper_noise: a page whose paper varies more than this (standard
+        deviation of its ink strength) has no clear character.
     sprite_margin_fraction: margin around the character in the sprite, as a
         fraction of its larger side.
     max_megapixels, min_side_px: photos above or below these sizes are refused
@@ -88,6 +92,7 @@ class ExtractionSettings:
     ink_sigma_low: float = 4.0
     ink_floor_high: float = 0.12
     ink_floor_low: float = 0.06
+    stroke_edge_ratio: float = 0.35
     stroke_close_fraction: float = 0.003
     gap_fraction: float = 0.06
     leak_fraction: float = 0.008
@@ -97,6 +102,7 @@ class ExtractionSettings:
     min_character_fraction: float = 0.03
     min_character_px: int = 40
     max_ink_fraction: float = 0.5
+    max_paper_noise: float = 0.08
     sprite_margin_fraction: float = 0.05
     max_megapixels: float = 64.0
     min_side_px: int = 64
@@ -144,33 +150,47 @@ def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
     return image.astype(np.float32) / 255.0
 
 
-def paper_colour(rgb: np.ndarray, window_px: int) -> np.ndarray:
-    """Estimate the paper's colour at every pixel (same shape as ``rgb``, float32).
+def paper_tint(rgb: np.ndarray) -> np.ndarray:
+    """The paper's colour balance: the median over the page of each channel over the pixel's mean (3 values)."""
+    sample = rgb[::4, ::4].reshape(-1, 3)
+    mean = np.maximum(sample.mean(axis=1, keepdims=True), 1.0 / 255.0)
+    return np.median(sample / mean, axis=0).astype(np.float32)
+
+
+def whiteness(rgb: np.ndarray, tint: np.ndarray) -> np.ndarray:
+    """``min_c(rgb_c / tint_c)``: high on paper, low on ink of any colour (yellow's blue is low)."""
+    return np.min(rgb / tint, axis=2)
+
+
+def paper_level(white: np.ndarray, window_px: int) -> np.ndarray:
+    """Estimate the paper's whiteness under uneven light at every pixel (float32, same shape).
 
     A max filter of ``window_px`` removes ink narrower than the window (ink is
-    darker than paper in every channel); a median and a Gaussian then smooth the
-    estimate. Computed at an eighth of the resolution: the field is smooth.
+    less white than paper); a median and a Gaussian then smooth the estimate.
+    Computed on a single channel (whiteness), so a crayon that is brighter than
+    the paper in one channel (yellow's red) cannot lift the estimate; and at an
+    eighth of the resolution, since the field is smooth.
     """
-    rows, cols = rgb.shape[:2]
+    rows, cols = white.shape
     factor = 8
-    small = cv2.resize(rgb, (max(1, cols // factor), max(1, rows // factor)), interpolation=cv2.INTER_AREA)
+    small = cv2.resize(white, (max(1, cols // factor), max(1, rows // factor)), interpolation=cv2.INTER_AREA)
     k = max(3, (window_px // factor) | 1)
-    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))
-    bright = cv2.dilate(small, kernel)
-    bright = cv2.medianBlur(bright, 5) if min(bright.shape[:2]) >= 5 else bright
+    bright = cv2.dilate(small, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+    bright = cv2.medianBlur(bright, 5) if min(bright.shape) >= 5 else bright
     bright = cv2.GaussianBlur(bright, (0, 0), k / 2)
     field = cv2.resize(bright, (cols, rows), interpolation=cv2.INTER_LINEAR)
     return np.maximum(field, 1.0 / 255.0)
 
 
-def ink_strength(rgb: np.ndarray, paper: np.ndarray) -> np.ndarray:
-    """Ink strength per pixel: ``1 - min_c(rgb_c / paper_c)``, clipped to [0, 1].
+def ink_strength(rgb: np.ndarray, window_px: int) -> np.ndarray:
+    """Ink strength per pixel, 0 on paper to 1 for black: ``1 - whiteness / paper whiteness``, clipped.
 
-    0 is paper; a saturated colour scores high even when it is light (yellow
-    crayon's blue channel is far below the paper's).
+    A saturated colour scores high even when it is light: yellow crayon's blue
+    channel is far below the paper's.
     """
-    ratio = np.min(rgb / paper, axis=2)
-    return np.clip(1.0 - ratio, 0.0, 1.0).astype(np.float32)
+    white = whiteness(rgb, paper_tint(rgb))
+    level = paper_level(white, window_px)
+    return np.clip(1.0 - white / level, 0.0, 1.0).astype(np.float32)
 
 
 def background_gaussian(strength: np.ndarray) -> tuple[float, float]:
@@ -227,10 +247,12 @@ def stroke_ends(ink: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def bridge_gaps(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np.ndarray:
     """Close gaps in outlines by joining each stroke end to the nearest other stroke within ``max_gap_px``.
 
-    "Other" means not reachable from the end along its own stroke within
-    ``3 * max_gap_px`` skeleton steps, so a stroke is never bridged to itself
-    and a concavity between two continuous strokes (the space between two
-    legs) stays open. Ends on the photo's border are not bridged. Returns the ink with the bridges drawn ``line_px`` thick.
+    "Other" means not connected to the end's own stroke inside the square of
+    side ``2 * max_gap_px + 1`` around it, so a stroke is never bridged to
+    itself and a concavity between two continuous strokes (the space between
+    two legs) stays open. Ends on the photo's border, and ends of skeleton
+    pieces shorter than the gap (crayon grain), are not bridged. Returns the
+    ink with the bridges drawn ``line_px`` thick.
     """
     if max_gap_px < 2:
         return ink
@@ -238,37 +260,24 @@ def bridge_gaps(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np.ndarra
     if len(ends) == 0:
         return ink
     rows, cols = ink.shape
-    points = np.argwhere(skeleton)
+    count, pieces, stats, _ = cv2.connectedComponentsWithStats(skeleton.astype(np.uint8), connectivity=8)
+    long_piece = stats[:, cv2.CC_STAT_AREA] >= max_gap_px
     bridged = ink.astype(np.uint8).copy()
-    reach = 3 * max_gap_px
-    offsets = [(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if dy or dx]
+    g = max_gap_px
     for r, c in ends:
-        if min(r, c, rows - 1 - r, cols - 1 - c) < 3:
-            continue  # a stroke cut by the photo's edge is not a gap in an outline
-        # Pixels of the end's own stroke: a breadth-first walk along the skeleton.
-        own = {(int(r), int(c))}
-        frontier = [(int(r), int(c))]
-        for _ in range(reach):
-            nxt = []
-            for y, x in frontier:
-                for dy, dx in offsets:
-                    q = (y + dy, x + dx)
-                    if 0 <= q[0] < rows and 0 <= q[1] < cols and skeleton[q] and q not in own:
-                        own.add(q)
-                        nxt.append(q)
-            if not nxt:
-                break
-            frontier = nxt
-        near = points[(np.abs(points[:, 0] - r) <= max_gap_px) & (np.abs(points[:, 1] - c) <= max_gap_px)]
-        best, best_d = None, float(max_gap_px) ** 2
-        for y, x in near:
-            if (int(y), int(x)) in own:
-                continue
-            d = float((y - r) ** 2 + (x - c) ** 2)
-            if d <= best_d:
-                best, best_d = (int(x), int(y)), d
-        if best is not None:
-            cv2.line(bridged, (int(c), int(r)), best, 1, thickness=line_px)
+        if min(r, c, rows - 1 - r, cols - 1 - c) < 3 or not long_piece[pieces[r, c]]:
+            continue  # a stroke cut by the photo's edge, or grain, is not a gap in an outline
+        y0, y1, x0, x1 = max(0, r - g), min(rows, r + g + 1), max(0, c - g), min(cols, c + g + 1)
+        window = skeleton[y0:y1, x0:x1].astype(np.uint8)
+        _, local = cv2.connectedComponents(window, connectivity=8)
+        own = local == local[r - y0, c - x0]
+        ys, xs = np.nonzero(window.astype(bool) & ~own)
+        if len(ys) == 0:
+            continue
+        d2 = (ys + y0 - r) ** 2 + (xs + x0 - c) ** 2
+        best = int(np.argmin(d2))
+        if d2[best] <= g * g:
+            cv2.line(bridged, (int(c), int(r)), (int(xs[best] + x0), int(ys[best] + y0)), 1, thickness=line_px)
     return bridged.astype(bool)
 
 
@@ -304,8 +313,8 @@ def border_contact(component: np.ndarray) -> float:
 
 def elongation(component: np.ndarray) -> float:
     """Ratio of the longer to the shorter side of the component's minimum-area rectangle."""
-    points = cv2.findNonZero(component.astype(np.uint8))
-    (_, _), (w, h), _ = cv2.minAreaRect(points)
+    contours, _ = cv2.findContours(component.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    (_, _), (w, h), _ = cv2.minAreaRect(np.concatenate(contours))
     return float(max(w, h) / max(1.0, min(w, h)))
 
 
@@ -376,12 +385,17 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
         silhouette = silhouette_from_alpha(alpha, (rows, cols))
         stats["source"] = "alpha"
     else:
-        paper = paper_colour(work, max(3, round(settings.paper_window * long_side)))
-        strength = cv2.GaussianBlur(ink_strength(work, paper), (0, 0), 0.7)
+        strength = ink_strength(work, max(3, round(settings.paper_window * long_side)))
+        strength = cv2.GaussianBlur(strength, (0, 0), 0.7)
         mean, sigma = background_gaussian(strength)
         high = mean + max(settings.ink_sigma_high * sigma, settings.ink_floor_high)
         low = mean + max(settings.ink_sigma_low * sigma, settings.ink_floor_low)
         ink = hysteresis(strength, low, high)
+        # A stroke ends where its strength falls below a fraction of its own
+        # peak nearby: this cuts the faint halo that JPEG's colour subsampling
+        # spreads around a saturated stroke, and still keeps faint pencil.
+        peak = cv2.dilate(strength, disk(max(1, round(0.01 * long_side))))
+        ink &= strength > settings.stroke_edge_ratio * peak
         ink_fraction = float(np.count_nonzero(ink)) / ink.size
         stats.update(
             source="photo",
@@ -391,6 +405,11 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
             threshold_high=round(high, 5),
             ink_fraction=round(ink_fraction, 5),
         )
+        if sigma > settings.max_paper_noise:
+            raise RefusedDrawing(
+                f"no clear character: the paper itself varies too much (noise {sigma:.3f}, more than "
+                f"{settings.max_paper_noise:g}) to tell a drawing from it"
+            )
         if ink_fraction > settings.max_ink_fraction:
             raise RefusedDrawing(
                 f"no clear character: {ink_fraction:.0%} of the page differs from the paper "

@@ -63,7 +63,6 @@ right, y down, origin at the top-left corner of the top-left pixel (a pixel's
 centre is at +0.5).
 """
 
-from __future__ import annotations
 
 import argparse
 import dataclasses

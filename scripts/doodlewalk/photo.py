@@ -21,8 +21,11 @@ from PIL import Image, ImageFile, ImageOps, UnidentifiedImageError
 
 # Formats a phone, a scanner or an image editor saves; anything else behind an
 # image's name is refused rather than handed to a less-used decoder.
-ACCEPTED_FORMATS = ("PNG", "JPEG", "MPO", "WEBP", "BMP", "TIFF", "GIF")
+# (Pillow opens a phone's multi-picture JPEG, MPO, with its JPEG decoder.)
+ACCEPTED_FORMATS = ("PNG", "JPEG", "WEBP", "BMP", "TIFF", "GIF")
 ImageFile.LOAD_TRUNCATED_IMAGES = False
+Image.MAX_IMAGE_PIXELS = None  # open_photo checks the size itself, from the header, with a clear message
+Image.init()  # register every plugin, so the formats= filter of Image.open knows them
 
 # An alpha channel carries information only when at least this fraction of
 # pixels is transparent (alpha below 128); scans saved as RGBA often have an
@@ -145,6 +148,10 @@ def open_photo(path: str | os.PathLike, limits: PhotoLimits = PhotoLimits(), max
             if scale > 1:
                 image.draft("RGB", (width // scale, height // scale))
         try:
+            if image.format == "PNG":
+                # Pillow checks chunk checksums only in verify(), which needs its own handle.
+                with Image.open(path, formats=("PNG",)) as checked:
+                    checked.verify()
             image.load()
             upright = ImageOps.exif_transpose(image) if orientation != 1 else image
             mode = image.mode

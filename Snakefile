@@ -1,0 +1,25 @@
+# doodlewalk: from a photographed child's drawing to a character that walks.
+# Run `snakemake -j2` (or `make reproduce`) for the paper's setting.
+
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/extraction.smk"
+include: "workflow/rules/skeleton.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        final_targets,
+        "results/drawings.tsv",

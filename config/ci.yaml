@@ -1,0 +1,3 @@
+# The smallest configuration, for CI and the end-to-end test: two drawings.
+drawings: study/drawings
+select: []

@@ -1,0 +1,84 @@
+"""Finding the drawings in a folder and naming them.
+
+Every file directly in the drawings folder whose name ends in .png, .jpg or
+.jpeg (any case) is a drawing. Its name, made safe for paths and Snakemake
+wildcards, is the ``{drawing}`` wildcard and the name of its results folder.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import unicodedata
+from pathlib import Path
+
+PHOTO_SUFFIXES = (".png", ".jpg", ".jpeg")
+NAME_PATTERN = r"[a-z0-9][a-z0-9_-]*"
+
+
+class DrawingsError(ValueError):
+    """A drawings folder that cannot be used as it is; the message names the files."""
+
+
+def drawing_name(filename: str) -> str:
+    """The path- and wildcard-safe name of a photo file: lower-case letters, digits, ``_`` and ``-``.
+
+    Accents are dropped (``Zoé.jpg`` -> ``zoe``), every other run of characters
+    becomes ``_`` and leading ``-`` or ``_`` are removed, so a name never starts
+    like a command-line option. A name with nothing left becomes ``drawing``.
+    """
+    stem = Path(filename).stem
+    ascii_stem = unicodedata.normalize("NFKD", stem).encode("ascii", "ignore").decode("ascii").lower()
+    safe = re.sub(r"[^a-z0-9_-]+", "_", ascii_stem).strip("_-")
+    safe = re.sub(r"^[_-]+", "", safe)
+    return safe or "drawing"
+
+
+def is_photo_name(filename: str) -> bool:
+    """Whether a file name marks a drawing (ends in .png, .jpg or .jpeg, any case; not hidden)."""
+    return not filename.startswith(".") and filename.lower().endswith(PHOTO_SUFFIXES)
+
+
+def find_drawings(
+    folder: str | os.PathLike, select: list[str] | None = None
+) -> tuple[dict[str, Path], dict[str, str]]:
+    """Find the drawings in ``folder``: (name -> photo path, sorted by name; skipped file -> reason).
+
+    A symbolic link is followed only when it stays inside the folder: a link
+    pointing elsewhere could make the workflow read (and publish a cut-out of)
+    any file the user can read, so it is skipped, with its reason, and the
+    other drawings go on. Two files that map to the same name are an error
+    naming both. ``select``, when not empty, keeps only the named drawings; a
+    name that is not in the folder is an error.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise DrawingsError(f"the drawings folder {folder} does not exist or is not a folder")
+    root = folder.resolve()
+    found: dict[str, Path] = {}
+    problems = []
+    skipped: dict[str, str] = {}
+    for entry in sorted(os.listdir(folder)):
+        if not is_photo_name(entry):
+            continue
+        path = folder / entry
+        if path.is_symlink():
+            target = path.resolve()
+            if root not in target.parents:
+                skipped[str(path)] = f"a link to {target}, outside the drawings folder; copy the file in instead"
+                continue
+        if not path.is_file():
+            continue
+        name = drawing_name(entry)
+        if name in found:
+            problems.append(f"{found[name]} and {path} both map to the drawing name '{name}'; rename one")
+            continue
+        found[name] = path
+    if problems:
+        raise DrawingsError("; ".join(problems))
+    if select:
+        missing = sorted(set(select) - set(found))
+        if missing:
+            raise DrawingsError(f"config 'select' names drawings not in {folder}: {', '.join(missing)}")
+        found = {name: found[name] for name in select}
+    return dict(sorted(found.items())), skipped

@@ -1,0 +1,157 @@
+"""Extraction: the character cut out of a photo, on synthetic pages and real drawings."""
+
+import cv2
+import numpy as np
+import pytest
+from PIL import Image
+
+import extract_drawing as ed
+from doodlewalk import artifacts
+
+SETTINGS = ed.ExtractionSettings()
+
+
+def iou(a, b):
+    return np.count_nonzero(a & b) / max(1, np.count_nonzero(a | b))
+
+
+def paper(width=800, height=600, gradient=0.25, seed=0):
+    """An off-white page lit unevenly from the left, with sensor noise (RGB uint8)."""
+    rng = np.random.default_rng(seed)
+    light = 1.0 - gradient * np.linspace(0, 1, width)[None, :, None]
+    page = np.array([236, 232, 222], np.float32)[None, None, :] * light
+    page = page + rng.normal(0, 2.5, (height, width, 3))
+    return np.clip(page, 0, 255).astype(np.uint8)
+
+
+def save_jpeg(tmp_path, name, rgb):
+    path = tmp_path / name
+    Image.fromarray(rgb).save(path, quality=90)
+    return path
+
+
+def draw_outline_person(page, colour, thickness=5, gap=0):
+    """A round body with a head and two legs drawn as outlines; returns the true filled silhouette."""
+    truth = np.zeros(page.shape[:2], np.uint8)
+    body = np.zeros_like(truth)
+    cv2.ellipse(body, (400, 300), (110, 140), 0, 0, 360, 1, -1)
+    cv2.circle(body, (400, 120), 60, 1, -1)
+    cv2.rectangle(body, (330, 420), (365, 540), 1, -1)
+    cv2.rectangle(body, (435, 420), (470, 540), 1, -1)
+    contours, _ = cv2.findContours(body, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    outline = np.zeros_like(truth)
+    cv2.drawContours(outline, contours, -1, 1, thickness)
+    if gap:
+        outline[300 - gap // 2 : 300 + gap // 2, 280:300] = 0  # an opening in the body's left side
+    page[outline > 0] = colour
+    truth = cv2.dilate(body, np.ones((3, 3), np.uint8), iterations=thickness // 2)
+    return truth > 0
+
+
+def test_yellow_crayon_outline_is_found_and_filled(tmp_path):
+    page = paper()
+    truth = draw_outline_person(page, (250, 220, 60))
+    path = save_jpeg(tmp_path, "yellow.jpg", page)
+    mask = ed.extract(path, SETTINGS)["mask"]
+    assert iou(mask, truth) > 0.93
+    gray = ed.baseline_gray_gaussian(page)
+    assert iou(gray, truth) < iou(mask, truth), "colour must do better than gray on yellow"
+
+
+def test_an_outline_with_a_gap_is_still_filled(tmp_path):
+    page = paper(seed=1)
+    truth = draw_outline_person(page, (40, 40, 160), gap=14)
+    mask = ed.extract(save_jpeg(tmp_path, "gap.jpg", page), SETTINGS)["mask"]
+    assert mask[300, 400], "the body's inside belongs to the character"
+    assert iou(mask, truth) > 0.93
+
+
+def test_the_space_between_two_legs_stays_outside(tmp_path):
+    page = paper(seed=2)
+    draw_outline_person(page, (30, 30, 30))
+    mask = ed.extract(save_jpeg(tmp_path, "legs.jpg", page), SETTINGS)["mask"]
+    assert not mask[520, 400]
+
+
+def test_specks_and_text_beside_the_character_are_dropped(tmp_path):
+    page = paper(seed=3)
+    truth = draw_outline_person(page, (30, 30, 30))
+    cv2.putText(page, "Tom", (620, 560), cv2.FONT_HERSHEY_SCRIPT_SIMPLEX, 1.2, (40, 40, 40), 2)
+    for x, y in [(80, 80), (700, 100), (100, 500)]:
+        cv2.circle(page, (x, y), 3, (50, 50, 50), -1)
+    result = ed.extract(save_jpeg(tmp_path, "text.jpg", page), SETTINGS)
+    assert iou(result["mask"], truth) > 0.93
+    assert len(result["record"]["candidates"]) >= 2, "the text is recorded as another candidate"
+
+
+def test_blank_noise_and_tiny_pages_are_refused(tmp_path):
+    blank = save_jpeg(tmp_path, "blank.jpg", paper(seed=4))
+    noise = save_jpeg(tmp_path, "noise.jpg", np.random.default_rng(5).integers(0, 256, (600, 800, 3), np.uint8))
+    tiny_page = paper(seed=6)
+    cv2.circle(tiny_page, (400, 300), 6, (20, 20, 20), -1)
+    tiny = save_jpeg(tmp_path, "tiny.jpg", tiny_page)
+    for path, words in [(blank, "blank"), (noise, "no clear character"), (tiny, "too small")]:
+        with pytest.raises(ed.RefusedDrawing) as error:
+            ed.extract(path, SETTINGS)
+        assert path.name in str(error.value) and words in str(error.value), str(error.value)
+
+
+def test_alpha_channel_gives_the_mask_and_full_transparency_is_refused(tmp_path):
+    rgba = np.zeros((300, 300, 4), np.uint8)
+    cv2.circle(rgba, (150, 150), 80, (200, 30, 30, 255), -1)
+    path = tmp_path / "cut.png"
+    Image.fromarray(rgba).save(path)
+    mask = ed.extract(path, SETTINGS)["mask"]
+    assert iou(mask, rgba[:, :, 3] > 0) > 0.97
+    clear = tmp_path / "clear.png"
+    Image.fromarray(np.zeros((300, 300, 4), np.uint8)).save(clear)
+    with pytest.raises(ed.RefusedDrawing, match="transparent"):
+        ed.extract(clear, SETTINGS)
+
+
+def test_sprite_is_cropped_rgba_with_alpha_from_the_mask(tmp_path):
+    page = paper(seed=7)
+    draw_outline_person(page, (30, 30, 30))
+    result = ed.extract(save_jpeg(tmp_path, "s.jpg", page), SETTINGS)
+    x0, y0, x1, y1 = result["record"]["sprite_box"]
+    sprite = result["sprite"]
+    assert sprite.shape == (y1 - y0, x1 - x0, 4)
+    assert np.array_equal(sprite[:, :, 3] > 0, result["mask"][y0:y1, x0:x1])
+    assert not result["mask"][:y0].any() and not result["mask"][y1:].any()
+
+
+def test_outputs_are_byte_identical_across_runs(tmp_path):
+    page = paper(seed=8)
+    draw_outline_person(page, (30, 30, 30))
+    path = save_jpeg(tmp_path, "d.jpg", page)
+    outputs = []
+    for run in range(2):
+        result = ed.extract(path, SETTINGS)
+        ed.write_outputs(result, tmp_path / f"m{run}.png", tmp_path / f"s{run}.png")
+        outputs.append(((tmp_path / f"m{run}.png").read_bytes(), (tmp_path / f"s{run}.png").read_bytes()))
+    assert outputs[0] == outputs[1]
+    mask = artifacts.read_mask(tmp_path / "m0.png")
+    assert set(np.unique(cv2.imread(str(tmp_path / "m0.png"), cv2.IMREAD_UNCHANGED))) <= {0, 255}
+    assert mask.shape == page.shape[:2]
+
+
+def test_refused_drawing_writes_only_its_record(tmp_path):
+    bad = tmp_path / "bad.png"
+    bad.write_bytes(b"")
+    record = ed.find_character(bad, tmp_path / "character.json", SETTINGS)
+    assert record["status"] == "refused" and "empty" in record["reason"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.png", "character.json"]
+
+
+@pytest.mark.parametrize("name", ["char1_crowned_boy", "char2_ballerina", "char6_pig_crop"])
+def test_real_drawings_agree_with_reference_masks(shared_drawings, name):
+    """Golden check: IoU at least 0.95 against AnimatedDrawings' masks of real drawings."""
+    mask = ed.extract(shared_drawings / "photos" / f"{name}.png", SETTINGS)["mask"]
+    reference = cv2.imread(str(shared_drawings / "masks" / f"{name}.png"), cv2.IMREAD_GRAYSCALE) > 127
+    assert iou(mask, reference) >= 0.95
+
+
+def test_exif_rotated_phone_photo_gives_an_upright_mask(shared_drawings):
+    result = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS, with_sprite=False)
+    assert result["mask"].shape == (4032, 3024)
+    assert result["record"]["exif_orientation"] == 6

@@ -1,0 +1,63 @@
+# Extraction: decide whether a photo holds a character (a checkpoint, so a
+# refused photo never stops the other drawings), then cut it out.
+
+
+checkpoint find_character:
+    input:
+        photo=photo_of,
+    output:
+        record="results/{drawing}/character.json",
+    log:
+        "logs/find_character/{drawing}.log",
+    benchmark:
+        "benchmarks/find_character/{drawing}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=5,
+    params:
+        settings=lookup(dpath="extraction", within=config),
+    conda:
+        "../envs/doodlewalk.yaml"
+    script:
+        "../../scripts/extract_drawing.py"
+
+
+rule extract_drawing:
+    input:
+        photo=photo_of,
+        record="results/{drawing}/character.json",
+    output:
+        mask="results/{drawing}/mask.png",
+        sprite="results/{drawing}/sprite.png",
+    log:
+        "logs/extract_drawing/{drawing}.log",
+    benchmark:
+        "benchmarks/extract_drawing/{drawing}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=5,
+    params:
+        settings=lookup(dpath="extraction", within=config),
+    conda:
+        "../envs/doodlewalk.yaml"
+    script:
+        "../../scripts/extract_drawing.py"
+
+
+rule list_drawings:
+    input:
+        records=all_character_records,
+    output:
+        table="results/drawings.tsv",
+    log:
+        "logs/list_drawings/list_drawings.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    conda:
+        "../envs/doodlewalk.yaml"
+    script:
+        "../../scripts/list_drawings.py"

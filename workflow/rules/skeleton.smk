@@ -1,0 +1,25 @@
+# Skeletonization: the mask becomes a tree of bones (the physics stage's input).
+
+
+rule skeletonize_drawing:
+    input:
+        mask="results/{drawing}/mask.png",
+        sprite="results/{drawing}/sprite.png",
+        extraction="results/{drawing}/character.json",
+    output:
+        skeleton="results/{drawing}/skeleton.json",
+        overlay="results/{drawing}/skeleton.png",
+    log:
+        "logs/skeletonize_drawing/{drawing}.log",
+    benchmark:
+        "benchmarks/skeletonize_drawing/{drawing}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=5,
+    params:
+        settings=lookup(dpath="skeleton", within=config),
+    conda:
+        "../envs/doodlewalk.yaml"
+    script:
+        "../../scripts/skeletonize_drawing.py"

@@ -1,0 +1,217 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: doodlewalk configuration
+description: >
+  Settings of the doodlewalk workflow (config/config.yaml holds the paper's
+  settings). Every key has a default; a key that is not described here is an
+  error that names it.
+type: object
+additionalProperties: false
+properties:
+  drawings:
+    type: string
+    description: >
+      Folder of drawings. Every file directly in it whose name ends in .png,
+      .jpg or .jpeg (any case) is a drawing; relative paths are relative to the
+      working directory.
+    default: study/drawings
+  select:
+    type: array
+    items: {type: string, pattern: "^[a-z0-9][a-z0-9_-]*$"}
+    uniqueItems: true
+    description: Names of the drawings to process (their {drawing} wildcard); empty means all of them.
+    default: []
+  extraction:
+    type: object
+    additionalProperties: false
+    description: Cutting the character out of the photo (scripts/extract_drawing.py).
+    default: {}
+    properties:
+      working_size:
+        type: integer
+        minimum: 128
+        maximum: 4096
+        description: Longer side of the working copy the character is found on, in pixels.
+        default: 1000
+      paper_window:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        description: >
+          Size of the max filter that estimates the paper's colour under uneven
+          light, as a fraction of the working copy's longer side.
+        default: 0.03
+      ink_sigma_high:
+        type: number
+        exclusiveMinimum: 0
+        description: Strong-ink threshold, in standard deviations of the paper's ink strength above its mean.
+        default: 8.0
+      ink_sigma_low:
+        type: number
+        exclusiveMinimum: 0
+        description: Weak-ink threshold (kept when touching strong ink), in the same standard deviations.
+        default: 4.0
+      ink_floor_high:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Lower bound of the strong-ink threshold, in ink strength (0 paper, 1 black).
+        default: 0.12
+      ink_floor_low:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Lower bound of the weak-ink threshold, in ink strength.
+        default: 0.06
+      stroke_close_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.05
+        description: Radius of the closing that joins strokes broken by crayon grain, as a fraction of the working copy's longer side.
+        default: 0.003
+      gap_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.3
+        description: >
+          Widest gap between a stroke's end and another stroke that is bridged, so
+          the outline counts as closed, as a fraction of the character's larger side.
+        default: 0.06
+      leak_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.1
+        description: Passages narrower than twice this (fraction of the character's size) do not let the outside in when the outline is filled.
+        default: 0.008
+      edge_margin_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.05
+        description: The silhouette grows by this fraction of the character's size, so a stroke's soft edge stays in the sprite.
+        default: 0.005
+      join_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.3
+        description: Pieces closer than this (fraction of the character's size) are one character.
+        default: 0.03
+      speck_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Pieces smaller than this fraction of the largest piece's area are specks and dropped.
+        default: 0.01
+      min_character_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: A character whose larger side is below this fraction of the photo's longer side is refused as too small.
+        default: 0.03
+      min_character_px:
+        type: integer
+        minimum: 1
+        description: A character whose larger side is below this many full-resolution pixels is refused as too small.
+        default: 40
+      max_ink_fraction:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: A page where more than this fraction of pixels differs from the paper has no clear character and is refused.
+        default: 0.5
+      max_paper_noise:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: A page whose paper varies more than this (standard deviation of its ink strength, 0 to 1) has no clear character and is refused.
+        default: 0.08
+      stroke_edge_ratio:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: A pixel is ink only where its strength is at least this fraction of the strongest ink nearby (a stroke's edge), which drops the colour halo JPEG leaves around saturated strokes.
+        default: 0.35
+      sprite_margin_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Margin around the character in sprite.png, as a fraction of its larger side.
+        default: 0.05
+      max_megapixels:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 400
+        description: Photos with more pixels than this (millions) are refused before they are decoded.
+        default: 64.0
+      min_side_px:
+        type: integer
+        minimum: 1
+        description: Photos narrower or lower than this many pixels are refused.
+        default: 64
+  skeleton:
+    type: object
+    additionalProperties: false
+    description: Skeletonization of the mask (scripts/skeletonize_drawing.py). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
+    default: {}
+    properties:
+      working_size:
+        type: integer
+        minimum: 32
+        maximum: 2048
+        description: Longer side of the character's bounding box after Gaussian-blurred downsampling, in working pixels.
+        default: 256
+      blur_sigma:
+        type: number
+        minimum: 0
+        description: Gaussian blur at the working size before re-thresholding at 0.5, in working pixels (0 turns it off).
+        default: 1.0
+      spur_ratio:
+        type: number
+        minimum: 0
+        description: A terminal branch is a spur (pruned) when it protrudes beyond its junction's maximal disk by less than this times the disk's radius.
+        default: 0.5
+      cluster_radius:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Junctions joined by a branch shorter than this merge into one.
+        default: 0.05
+      min_bone_length:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: Shortest bone; shorter inner branches are contracted and shorter limbs pruned.
+        default: 0.05
+      max_bone_length:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 2
+        description: Longer branches are split into equal bones.
+        default: 0.25
+      bend_tolerance:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: A branch is split at its strongest bend when its path leaves the straight chord by more than this (Ramer-Douglas-Peucker tolerance).
+        default: 0.03
+      min_inside:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: A bone's straight segment must lie inside the silhouette for at least this fraction of its length, else it is split.
+        default: 0.97
+      tip_margin:
+        type: number
+        minimum: 0
+        description: Limb tips stop this far inside the outline, in working pixels.
+        default: 1.0
+      max_bones:
+        type: integer
+        minimum: 1
+        maximum: 64
+        description: Most bones in a skeleton.
+        default: 24
+      character_height_m:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 100
+        description: The character's height in the physical world, in metres; sets the skeleton's pixels_per_metre.
+        default: 1.0
