@@ -179,7 +179,9 @@ def evolution_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]
 
 
 def full_settings(settings: Mapping[str, Any] | None = None) -> dict[str, dict[str, Any]]:
-    """``{"physics": ..., "evolution": ...}`` with defaults filled in."""
+    """``{"physics": ..., "evolution": ...}`` with defaults filled in (also from a genome file's JSON string)."""
+    if isinstance(settings, (str, np.ndarray)):
+        settings = json.loads(str(settings))
     settings = dict(settings or {})
     unknown = sorted(set(settings) - {"physics", "evolution"})
     if unknown:
