@@ -16,6 +16,7 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/extraction.smk"
 include: "workflow/rules/skeleton.smk"
+include: "workflow/rules/evolution.smk"
 
 
 rule all:

@@ -33,8 +33,11 @@ extraction:
   gap_fraction: 0.06
   # Passages narrower than twice this do not let the outside in when filling.
   leak_fraction: 0.008
-  # Grow the silhouette by this fraction so a stroke's soft edge stays in.
-  edge_margin_fraction: 0.005
+  # Grow the silhouette by this many pixels so a stroke's soft edge stays in.
+  edge_margin_px: 2
+  # Ink along the photo's border (a table, the paper's edge, a shadow's rim)
+  # within this fraction of the shorter side is not drawing.
+  border_band_fraction: 0.08
   # Pieces this close (fraction of the character's size) are one character.
   join_fraction: 0.03
   # Pieces smaller than this fraction of the largest piece are specks.
@@ -77,3 +80,59 @@ skeleton:
   max_bones: 24
   # The character's height in the physical world (metres).
   character_height_m: 1.0
+
+# Five evolutions per drawing, as in the paper; each seed is its own job.
+seeds: [1, 2, 3, 4, 5]
+
+physics:
+  # 60 steps per second under normal gravity, as in the paper.
+  steps_per_second: 60
+  gravity_m_s2: 9.81
+  velocity_iterations: 8
+  position_iterations: 3
+  density_kg_m2: 1.0
+  friction: 0.8
+  ground_friction: 0.8
+  restitution: 0.0
+  # Bones thinner or shorter than this (metres) are thickened.
+  min_part_m: 0.02
+  # Parts of one creature do not collide (drawn limbs overlap at joints).
+  self_collision: false
+  # Revolute joints: angle span of +-1 rad around the drawn pose, a motor whose
+  # maximum torque is motor_torque x weight x bone length (proportional to the
+  # bone's length, as in the paper), and a maximum speed.
+  joint_range_rad: 1.0
+  motor_max_speed_rad_s: 6.0
+  motor_torque: 2.0
+  # A one-bone blob rolls on a virtual motor of this gain.
+  blob_gain: 5.0
+
+evolution:
+  # The paper: population 100, 40 generations, 15 s of simulation each.
+  optimizer: CMA
+  population: 100
+  generations: 40
+  seconds: 15.0
+  control_every: 1
+  # Extra clock input (Hz); 0 keeps the paper's network.
+  clock_hz: 0.0
+  # Fitness = |horizontal distance| x exp(-pose_weight x D), D the mean pose
+  # deviation (root turn + mean joint angle, radians) over the run.
+  pose_weight: 0.5
+  # Early ends: the body flips; a joint reverses too often (the paper's guard
+  # against exploiting the physics engine); implausible speed or height.
+  flip_limit_rad: 1.5707963267948966
+  max_direction_changes_per_s: 10.0
+  direction_hysteresis_rad: 0.05
+  max_speed_m_s: 10.0
+  max_angular_speed_rad_s: 30.0
+  max_rise_heights: 1.0
+  check_every: 15
+  failure_score: 0.0
+  # The paper's genetic algorithm (revonet 0.2), used when optimizer is GA.
+  ga_tournament: 3
+  ga_elite: 1
+  ga_crossover_probability: 0.7
+  ga_blx_alpha: 0.1
+  ga_mutation_sigma: 0.1
+  ga_mutation_probability: null

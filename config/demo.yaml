@@ -1,5 +1,10 @@
-# A small demonstration: a few drawings of different shapes, finishing in a
-# few minutes on two cores. Run with `make demo`. Keys not set here take the
-# defaults of workflow/schemas/config.schema.yaml (the paper's settings).
+# A small demonstration (`make demo`): four drawings of different shapes, two
+# seeds, a short evolution; a few minutes on two cores. Keys not set here take
+# the paper's settings from config/config.yaml.
 drawings: study/drawings
-select: []
+select: [02_person_marker, 14_quadruped_crayon, 20_blob_limbs_marker, 39_bug8_crayon]
+seeds: [1, 2]
+evolution:
+  population: 40
+  generations: 10
+  seconds: 10.0

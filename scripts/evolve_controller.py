@@ -16,7 +16,6 @@ zip members with a fixed timestamp), so two runs with the same inputs give byte-
 members except ``wall_time_s``.
 """
 
-from __future__ import annotations
 
 import argparse
 import io

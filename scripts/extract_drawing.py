@@ -96,7 +96,8 @@ class ExtractionSettings:
     stroke_close_fraction: float = 0.003
     gap_fraction: float = 0.06
     leak_fraction: float = 0.008
-    edge_margin_fraction: float = 0.005
+    edge_margin_px: int = 2
+    border_band_fraction: float = 0.08
     join_fraction: float = 0.03
     speck_fraction: float = 0.01
     min_character_fraction: float = 0.03
@@ -339,12 +340,19 @@ def group_pieces(silhouette: np.ndarray, join_px: int, speck_fraction: float) ->
     return groups, count
 
 
-def score_candidates(groups: np.ndarray, count: int) -> list[Candidate]:
-    """Score each group as the main character: its area, less for border-hugging or band-like shapes.
+def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | None = None) -> list[Candidate]:
+    """Rank the groups as the main character, best first.
 
-    A paper edge, a table or a shadow's rim shows up as a long band along the
-    border; a character rarely does.
+    The score is the geometric mean of the group's area and its bounding box's
+    area (a stick figure covers little area but spans a large box, a word
+    spans a small one), times a unity factor (the share of the group's area in
+    its largest piece: a word is several letters, a character mostly one
+    shape), less for shapes that hug the photo's border or are band-like (a
+    paper edge, a table, a shadow's rim).
     """
+    pieces = None
+    if silhouette is not None:
+        _, pieces = cv2.connectedComponents(silhouette.astype(np.uint8), connectivity=8)
     candidates = []
     for label in range(1, count):
         component = groups == label
@@ -353,12 +361,45 @@ def score_candidates(groups: np.ndarray, count: int) -> list[Candidate]:
             continue
         ys, xs = np.nonzero(component)
         bbox = (int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+        box_area = (bbox[2] - bbox[0]) * (bbox[3] - bbox[1])
+        unity = 1.0
+        if pieces is not None:
+            piece_areas = np.bincount(pieces[component])
+            unity = float(piece_areas[1:].max()) / area if len(piece_areas) > 1 else 1.0
         contact = border_contact(component)
         stretch = elongation(component)
-        score = area * max(0.0, 1.0 - 2.0 * contact) / (1.0 + max(0.0, stretch - 6.0))
+        score = (
+            np.sqrt(float(area) * box_area)
+            * (0.4 + 0.6 * unity)
+            * max(0.0, 1.0 - 2.0 * contact)
+            / (1.0 + max(0.0, stretch - 6.0))
+        )
         candidates.append(Candidate(label, area, bbox, round(contact, 4), round(stretch, 3), float(score)))
     candidates.sort(key=lambda c: (-c.score, c.bbox))
     return candidates
+
+
+def border_bands(ink: np.ndarray, band_fraction: float) -> np.ndarray:
+    """Ink pieces that are the photo's surroundings, not drawing: a table, the paper's edge, a shadow's rim.
+
+    Such a piece lies at least 80 % within ``band_fraction`` of the image's
+    shorter side from the border and runs along at least a quarter of a side.
+    A drawing that touches the border somewhere is not one: most of it lies
+    further in.
+    """
+    rows, cols = ink.shape
+    band = max(2, round(band_fraction * min(rows, cols)))
+    count, pieces, stats, _ = cv2.connectedComponentsWithStats(ink.astype(np.uint8), connectivity=8)
+    if count <= 1:
+        return np.zeros_like(ink, dtype=bool)
+    inner = np.zeros((rows, cols), np.uint8)
+    inner[band:-band, band:-band] = 1
+    inside_counts = np.bincount(pieces[inner.astype(bool)], minlength=count)
+    areas = stats[:, cv2.CC_STAT_AREA]
+    long_run = (stats[:, cv2.CC_STAT_WIDTH] >= cols / 4) | (stats[:, cv2.CC_STAT_HEIGHT] >= rows / 4)
+    surroundings = (inside_counts <= 0.2 * areas) & long_run
+    surroundings[0] = False
+    return surroundings[pieces]
 
 
 def silhouette_from_alpha(alpha: np.ndarray, working_shape: tuple[int, int]) -> np.ndarray:
@@ -416,11 +457,14 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
                 f"(more than {settings.max_ink_fraction:.0%}); is it a photo of a drawing on paper?"
             )
         ink = close_strokes(ink, round(settings.stroke_close_fraction * long_side))
+        surroundings = border_bands(ink, settings.border_band_fraction)
+        ink &= ~surroundings
+        stats["surroundings_fraction"] = round(float(np.count_nonzero(surroundings)) / ink.size, 5)
         # First pass with a small gap finds the character's size; the second
         # fills its outline with a gap tolerance scaled to that size.
         rough = fill_enclosed(ink, 2)
         rough_groups, rough_count = group_pieces(rough, round(settings.join_fraction * long_side * 0.5), 0.01)
-        rough_candidates = score_candidates(rough_groups, rough_count)
+        rough_candidates = score_candidates(rough_groups, rough_count, rough)
         if not rough_candidates:
             raise RefusedDrawing("no drawing found: the page looks blank")
         x0, y0, x1, y1 = rough_candidates[0].bbox
@@ -430,29 +474,32 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
     first = group_pieces(silhouette, 1, settings.speck_fraction)
-    provisional = score_candidates(*first)
+    provisional = score_candidates(*first, silhouette)
     x0, y0, x1, y1 = provisional[0].bbox
     size = max(x1 - x0, y1 - y0)
     groups, count = group_pieces(silhouette, max(1, round(settings.join_fraction * size)), settings.speck_fraction)
-    candidates = score_candidates(groups, count)
+    candidates = score_candidates(groups, count, silhouette)
     if not candidates or candidates[0].score <= 0:
         raise RefusedDrawing("no clear character: every shape found runs along the photo's border")
     chosen = groups == candidates[0].label
     filled = fill_enclosed(chosen, 0)
-    margin = round(settings.edge_margin_fraction * size)
-    if margin >= 1:
-        # The threshold cuts through a stroke's soft, anti-aliased edge; a thin
-        # margin keeps the whole line in the sprite.
-        filled = cv2.dilate(filled.astype(np.uint8), disk(margin)).astype(bool)
     return {"silhouette": filled, "candidates": candidates, "stats": stats, "working_shape": (rows, cols)}
 
 
-def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int]) -> np.ndarray:
-    """Scale a working-size boolean silhouette to ``full_size`` (width, height) with smooth edges."""
+def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], margin_px: int = 0) -> np.ndarray:
+    """Scale a working-size boolean silhouette to ``full_size`` (width, height) with smooth edges.
+
+    ``margin_px`` grows it by that many full-resolution pixels: the threshold
+    cuts through a stroke's soft, anti-aliased edge, and the margin keeps the
+    whole line in the sprite.
+    """
     width, height = full_size
     soft = cv2.GaussianBlur(silhouette.astype(np.float32), (0, 0), 0.8)
     big = cv2.resize(soft, (width, height), interpolation=cv2.INTER_LINEAR)
-    return big >= 0.5
+    mask = (big >= 0.5).astype(np.uint8)
+    if margin_px >= 1:
+        mask = cv2.dilate(mask, disk(margin_px))
+    return mask.astype(bool)
 
 
 def check_character_size(mask: np.ndarray, settings: ExtractionSettings) -> tuple[int, int, int, int]:
@@ -498,7 +545,9 @@ def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: b
     photo: Photo = open_photo(photo_path, limits, max_side=settings.working_size)
     try:
         result = segment(photo.rgb, photo.alpha, settings)
-        mask = full_resolution_mask(result["silhouette"], photo.full_size)
+        # An alpha channel is the exact outline: it gets no margin.
+        margin = 0 if photo.alpha is not None else settings.edge_margin_px
+        mask = full_resolution_mask(result["silhouette"], photo.full_size, margin)
         bbox = check_character_size(mask, settings)
     except RefusedDrawing as error:
         raise RefusedDrawing(f"{name}: {error}") from error

@@ -5,10 +5,10 @@ Input: the drawing's genome NPZs (``results/{drawing}/seed{seed}/genome.npz``); 
 of the same colour its mean, in metres (see :mod:`doodlewalk.creature` for the fitness).
 """
 
-from __future__ import annotations
 
 import argparse
 import io
+import logging
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -62,7 +62,9 @@ def plot_fitness(genome_paths: Sequence[str | Path], output: str | Path) -> None
 
 def run(snakemake) -> None:
     """Snakemake entry point: input the genome NPZs, output ``snakemake.output[0]``."""
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
     plot_fitness(list(snakemake.input), snakemake.output[0])
+    logging.info("plotted %d seeds into %s", len(snakemake.input), snakemake.output[0])
 
 
 def main(argv: Sequence[str]) -> None:

@@ -210,3 +210,16 @@ def test_clock_input_option():
     settings = {"evolution": {"clock_hz": 1.5}}
     evaluation = creature.evaluate(plan, genomes(plan, 2, settings=settings), settings, 1.0)
     assert np.all(np.isfinite(evaluation.fitness))
+
+
+@pytest.mark.parametrize("length_px, width_px", [(40.0, 40.0), (30.0, 60.0), (60.0, 59.0), (100.0, 20.0)])
+def test_parts_as_wide_as_long_build_valid_polygons(length_px, width_px):
+    """Regression: a bone about as wide as long made an octagon with coinciding vertices."""
+    from doodlewalk.creature import build_world, plan_creature, skeleton_from_points
+
+    skeleton = skeleton_from_points("fat", [(100.0, 100.0), (100.0 + length_px, 100.0), (100.0 + length_px, 180.0)],
+                                    [(0, 1), (1, 2)], root_edge=0, widths=width_px)
+    plan = plan_creature(skeleton)
+    edges = np.roll(plan.polygons, -1, axis=1) - plan.polygons
+    assert np.all(np.hypot(edges[..., 0], edges[..., 1]) > 1e-4)
+    build_world(plan)

@@ -237,9 +237,17 @@ class Plan:
 
 
 def _part_polygon(length: float, width: float) -> np.ndarray:
-    """An octagon approximating a capsule of total ``length`` and ``width`` (m), along local x."""
+    """An octagon approximating a capsule of total ``length`` and ``width`` (m), along local x.
+
+    A part that is about as wide as it is long (or wider) has no straight middle:
+    it becomes an octagon inscribed in the ellipse of those axes, so no two
+    vertices coincide (Box2D rejects polygons with zero-length edges).
+    """
     half_l, half_w = length / 2.0, width / 2.0
-    cap = min(half_w, half_l)
+    if half_l - half_w < 0.1 * half_w:
+        angles = np.radians(22.5 + 45.0 * np.arange(8))
+        return np.stack([half_l * np.cos(angles), half_w * np.sin(angles)], axis=1)
+    cap = half_w
     points = []
     for sign in (1.0, -1.0):
         centre = sign * (half_l - cap)

@@ -29,7 +29,21 @@ wildcard_constraints:
 
 
 # Files of an accepted drawing that the workflow builds, per drawing.
-DRAWING_ARTIFACTS = ["mask.png", "sprite.png", "skeleton.json", "skeleton.png"]
+DRAWING_ARTIFACTS = ["mask.png", "sprite.png", "skeleton.json", "skeleton.png", "fitness.png"]
+
+
+def creature_settings(wildcards):
+    """The physics and evolution sections, as the creature module takes them."""
+    return {"physics": config["physics"], "evolution": config["evolution"]}
+
+
+def genomes_of_drawing(wildcards):
+    """The genome of every seed of one drawing."""
+    return expand(
+        "results/{drawing}/seed{seed}/genome.npz",
+        drawing=wildcards.drawing,
+        seed=config["seeds"],
+    )
 
 
 def photo_of(wildcards):

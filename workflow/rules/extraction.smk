@@ -11,14 +11,14 @@ checkpoint find_character:
         "logs/find_character/{drawing}.log",
     benchmark:
         "benchmarks/find_character/{drawing}.tsv"
+    conda:
+        "../envs/doodlewalk.yaml"
     threads: 1
     resources:
         mem_mb=1500,
         runtime=5,
     params:
         settings=lookup(dpath="extraction", within=config),
-    conda:
-        "../envs/doodlewalk.yaml"
     script:
         "../../scripts/extract_drawing.py"
 
@@ -34,14 +34,14 @@ rule extract_drawing:
         "logs/extract_drawing/{drawing}.log",
     benchmark:
         "benchmarks/extract_drawing/{drawing}.tsv"
+    conda:
+        "../envs/doodlewalk.yaml"
     threads: 1
     resources:
         mem_mb=1500,
         runtime=5,
     params:
         settings=lookup(dpath="extraction", within=config),
-    conda:
-        "../envs/doodlewalk.yaml"
     script:
         "../../scripts/extract_drawing.py"
 
@@ -53,11 +53,11 @@ rule list_drawings:
         table="results/drawings.tsv",
     log:
         "logs/list_drawings/list_drawings.log",
+    conda:
+        "../envs/doodlewalk.yaml"
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
-    conda:
-        "../envs/doodlewalk.yaml"
     script:
         "../../scripts/list_drawings.py"

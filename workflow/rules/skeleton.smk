@@ -13,13 +13,13 @@ rule skeletonize_drawing:
         "logs/skeletonize_drawing/{drawing}.log",
     benchmark:
         "benchmarks/skeletonize_drawing/{drawing}.tsv"
+    conda:
+        "../envs/doodlewalk.yaml"
     threads: 1
     resources:
         mem_mb=1500,
         runtime=5,
     params:
         settings=lookup(dpath="skeleton", within=config),
-    conda:
-        "../envs/doodlewalk.yaml"
     script:
         "../../scripts/skeletonize_drawing.py"

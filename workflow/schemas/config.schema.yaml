@@ -20,6 +20,13 @@ properties:
     uniqueItems: true
     description: Names of the drawings to process (their {drawing} wildcard); empty means all of them.
     default: []
+  seeds:
+    type: array
+    items: {type: integer, minimum: 0}
+    minItems: 1
+    uniqueItems: true
+    description: Random seeds; each is one evolution of each drawing, its own job (the paper ran five).
+    default: [1, 2, 3, 4, 5]
   extraction:
     type: object
     additionalProperties: false
@@ -82,12 +89,18 @@ properties:
         maximum: 0.1
         description: Passages narrower than twice this (fraction of the character's size) do not let the outside in when the outline is filled.
         default: 0.008
-      edge_margin_fraction:
+      edge_margin_px:
+        type: integer
+        minimum: 0
+        maximum: 50
+        description: The silhouette grows by this many full-resolution pixels, so a stroke's soft, anti-aliased edge stays in the sprite.
+        default: 2
+      border_band_fraction:
         type: number
         minimum: 0
-        maximum: 0.05
-        description: The silhouette grows by this fraction of the character's size, so a stroke's soft edge stays in the sprite.
-        default: 0.005
+        maximum: 0.5
+        description: Ink lying mostly within this fraction of the shorter image side from the border, and running along a quarter of a side or more, is the photo's surroundings (a table, the paper's edge, a shadow's rim), not drawing.
+        default: 0.08
       join_fraction:
         type: number
         minimum: 0
@@ -215,3 +228,192 @@ properties:
         maximum: 100
         description: The character's height in the physical world, in metres; sets the skeleton's pixels_per_metre.
         default: 1.0
+  physics:
+    type: object
+    additionalProperties: false
+    description: The creature in Box2D (scripts/doodlewalk/creature.py); the same constants for every joint, as in the paper.
+    default: {}
+    properties:
+      steps_per_second:
+        type: integer
+        minimum: 10
+        maximum: 1000
+        description: Physics steps per simulated second.
+        default: 60
+      gravity_m_s2:
+        type: number
+        minimum: 0
+        description: Downward gravity, in m/s^2.
+        default: 9.81
+      velocity_iterations:
+        type: integer
+        minimum: 1
+        description: Box2D velocity iterations per step.
+        default: 8
+      position_iterations:
+        type: integer
+        minimum: 1
+        description: Box2D position iterations per step.
+        default: 3
+      density_kg_m2:
+        type: number
+        exclusiveMinimum: 0
+        description: Density of every part, in kg/m^2.
+        default: 1.0
+      friction:
+        type: number
+        minimum: 0
+        description: Friction coefficient of the parts.
+        default: 0.8
+      ground_friction:
+        type: number
+        minimum: 0
+        description: Friction coefficient of the ground.
+        default: 0.8
+      restitution:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Bounciness of the parts.
+        default: 0.0
+      min_part_m:
+        type: number
+        exclusiveMinimum: 0
+        description: Smallest part length or width, in metres; thinner bones are thickened (Box2D cannot simulate slivers).
+        default: 0.02
+      self_collision:
+        type: boolean
+        description: Whether parts of one creature collide with each other (bones sharing a joint never do).
+        default: false
+      joint_range_rad:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 3.2
+        description: Joint limit each way from the drawn angle, in radians (the joint's angle span is twice this).
+        default: 1.0
+      motor_max_speed_rad_s:
+        type: number
+        exclusiveMinimum: 0
+        description: Motor speed at full controller output, in rad/s.
+        default: 6.0
+      motor_torque:
+        type: number
+        exclusiveMinimum: 0
+        description: Maximum motor torque as this times the creature's weight (N) times the child bone's length (m), so it is proportional to bone length.
+        default: 2.0
+      blob_gain:
+        type: number
+        exclusiveMinimum: 0
+        description: A one-bone blob's virtual motor, torque per unit of angular-speed error (times weight and length).
+        default: 5.0
+  evolution:
+    type: object
+    additionalProperties: false
+    description: Evolving the controller (scripts/evolve_controller.py).
+    default: {}
+    properties:
+      optimizer:
+        type: string
+        description: CMA, DiagonalCMA, DE, TwoPointsDE, GA (the paper's revonet set-up), or any other nevergrad optimizer name.
+        default: CMA
+      population:
+        type: integer
+        minimum: 2
+        description: Individuals per generation.
+        default: 100
+      generations:
+        type: integer
+        minimum: 1
+        description: Number of generations.
+        default: 40
+      seconds:
+        type: number
+        exclusiveMinimum: 0
+        description: Simulated time per individual, in seconds.
+        default: 15.0
+      control_every:
+        type: integer
+        minimum: 1
+        description: The network runs every this many physics steps.
+        default: 1
+      clock_hz:
+        type: number
+        minimum: 0
+        description: Frequency of an extra clock input (sin, cos), in Hz; 0 turns it off, as in the paper.
+        default: 0.0
+      pose_weight:
+        type: number
+        minimum: 0
+        description: k in the pose factor exp(-k D), where D is the mean pose deviation in radians.
+        default: 0.5
+      flip_limit_rad:
+        type: number
+        exclusiveMinimum: 0
+        description: A root turn beyond this (radians) ends the run as a flip.
+        default: 1.5707963267948966
+      max_direction_changes_per_s:
+        type: number
+        exclusiveMinimum: 0
+        description: A joint reversing its rotation more often than this (per second, counter fading over 1 s) ends the run as jitter.
+        default: 10.0
+      direction_hysteresis_rad:
+        type: number
+        minimum: 0
+        description: How far a joint must turn back (radians) for a reversal to count.
+        default: 0.05
+      max_speed_m_s:
+        type: number
+        exclusiveMinimum: 0
+        description: Any part faster than this (m/s) ends the run as an exploit.
+        default: 10.0
+      max_angular_speed_rad_s:
+        type: number
+        exclusiveMinimum: 0
+        description: Any part turning faster than this (rad/s) ends the run as an exploit.
+        default: 30.0
+      max_rise_heights:
+        type: number
+        exclusiveMinimum: 0
+        description: The root rising more than this many creature heights above its start ends the run as an exploit.
+        default: 1.0
+      check_every:
+        type: integer
+        minimum: 1
+        description: All parts' speeds are read every this many steps (the root's every step).
+        default: 15
+      failure_score:
+        type: number
+        description: Fitness of a run ended by an exploit (speed or height), in metres.
+        default: 0.0
+      ga_tournament:
+        type: integer
+        minimum: 1
+        description: GA tournament size.
+        default: 3
+      ga_elite:
+        type: integer
+        minimum: 0
+        description: GA individuals kept unchanged each generation.
+        default: 1
+      ga_crossover_probability:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: GA BLX-alpha crossover probability.
+        default: 0.7
+      ga_blx_alpha:
+        type: number
+        minimum: 0
+        description: GA BLX alpha.
+        default: 0.1
+      ga_mutation_sigma:
+        type: number
+        minimum: 0
+        description: GA Gaussian mutation sigma.
+        default: 0.1
+      ga_mutation_probability:
+        type: [number, "null"]
+        minimum: 0
+        maximum: 1
+        description: GA mutation probability per gene; null means 1/n for n genes.
+        default: null

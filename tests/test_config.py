@@ -1,0 +1,59 @@
+"""The config schema, the configs and the code agree on every key and default."""
+
+import dataclasses
+from pathlib import Path
+
+import jsonschema
+import pytest
+import yaml
+
+import extract_drawing
+import skeletonize_drawing
+from doodlewalk import creature
+
+REPO = Path(__file__).resolve().parents[1]
+SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
+PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+
+
+def schema_defaults(section):
+    return {key: spec["default"] for key, spec in SCHEMA["properties"][section]["properties"].items()}
+
+
+def dataclass_defaults(cls):
+    return {f.name: f.default for f in dataclasses.fields(cls)}
+
+
+@pytest.mark.parametrize(
+    "section, code_defaults",
+    [
+        ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
+        ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
+        ("physics", creature.DEFAULT_PHYSICS),
+        ("evolution", creature.DEFAULT_EVOLUTION),
+    ],
+)
+def test_schema_defaults_are_the_code_defaults(section, code_defaults):
+    assert schema_defaults(section) == code_defaults
+
+
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution"])
+def test_the_paper_config_sets_every_key_to_its_default(section):
+    assert PAPER[section] == schema_defaults(section)
+
+
+def test_every_key_has_a_description_and_a_default():
+    def walk(properties, where):
+        for key, spec in properties.items():
+            assert spec.get("description"), f"{where}{key} has no description"
+            assert "default" in spec, f"{where}{key} has no default"
+            if spec.get("type") == "object" and "properties" in spec:
+                walk(spec["properties"], f"{where}{key}.")
+
+    walk(SCHEMA["properties"], "")
+
+
+@pytest.mark.parametrize("config_file", sorted((REPO / "config").glob("*.yaml")), ids=lambda p: p.name)
+def test_every_shipped_config_is_valid(config_file):
+    document = yaml.safe_load(config_file.read_text())
+    jsonschema.Draft202012Validator(SCHEMA).validate(document)

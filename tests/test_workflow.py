@@ -1,0 +1,115 @@
+"""End-to-end: the smallest configuration run through Snakemake, bad photos beside good ones."""
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from PIL import Image
+
+from doodlewalk import artifacts
+
+REPO = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+pytestmark = pytest.mark.slow
+
+
+def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    command = [str(SNAKEMAKE), "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir), *args]
+    return subprocess.run(command, capture_output=True, text=True, timeout=1200)
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    """The CI configuration on two of its drawings plus three bad files, run once with -j2."""
+    work = tmp_path_factory.mktemp("run")
+    config = yaml.safe_load((REPO / "config" / "ci.yaml").read_text())
+    drawings = work / "drawings"
+    drawings.mkdir()
+    for name in config["select"]:
+        photo = next((REPO / "study" / "drawings").glob(f"{name}.*"))
+        shutil.copy(photo, drawings / photo.name)
+    (drawings / "empty.png").write_bytes(b"")
+    (drawings / "page.jpg").write_text("<html>not a photo</html>")
+    rng = np.random.default_rng(0)
+    page = np.clip(235.0 + rng.normal(0, 2, (300, 400, 3)), 0, 255).astype(np.uint8)
+    Image.fromarray(page).save(drawings / "blank.png")
+    config["drawings"] = str(drawings)
+    config["select"] = []
+    (work / "config.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(work, "-j2", "--configfile", str(work / "config.yaml"))
+    return work, result, config
+
+
+def test_small_run_succeeds_and_lists_refused_drawings(small_run):
+    work, result, _ = small_run
+    assert result.returncode == 0, result.stderr[-4000:]
+    table = (work / "results" / "drawings.tsv").read_text().splitlines()
+    rows = {line.split("\t")[0]: line.split("\t") for line in table[1:]}
+    for bad in ["empty", "page", "blank"]:
+        assert rows[bad][2] == "refused" and rows[bad][3]
+    assert "empty.png: the file is empty" in rows["empty"][3]
+    assert "refused" in result.stderr and "page.jpg" in result.stderr, "the user sees the refusals at the end"
+
+
+def test_refused_drawings_have_only_their_record(small_run):
+    work, _, _ = small_run
+    for bad in ["empty", "page", "blank"]:
+        assert sorted(p.name for p in (work / "results" / bad).iterdir()) == ["character.json"]
+
+
+def test_good_drawings_have_every_artifact(small_run):
+    work, _, config = small_run
+    names = sorted(p.parent.name for p in (work / "results").glob("*/skeleton.json"))
+    assert len(names) == 2
+    for name in names:
+        folder = work / "results" / name
+        mask = artifacts.read_mask(folder / "mask.png")
+        skeleton = artifacts.read_skeleton(folder / "skeleton.json")
+        assert skeleton["image"] == {"width": mask.shape[1], "height": mask.shape[0]}
+        for joint in skeleton["joints"]:
+            assert mask[int(round(joint["y"])), int(round(joint["x"]))]
+        assert (folder / "skeleton.png").stat().st_size > 0
+        assert (folder / "fitness.png").stat().st_size > 0
+        for seed in config["seeds"]:
+            with np.load(folder / f"seed{seed}" / "genome.npz") as genome:
+                assert len(genome["best_fitness"]) == config["evolution"]["generations"]
+        assert not list(folder.rglob(".*.part*")), "no temporary files are left"
+
+
+def test_adding_a_photo_processes_only_that_drawing(small_run):
+    work, _, config = small_run
+    extra = sorted((REPO / "study" / "drawings").iterdir())
+    extra = next(p for p in extra if p.suffix.lower() in {".jpg", ".png"} and p.stem not in config["select"])
+    shutil.copy(extra, work / "drawings" / extra.name)
+    result = snakemake(work, "-n", "--configfile", str(work / "config.yaml"))
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "find_character" in result.stdout
+    jobs = [line for line in result.stdout.splitlines() if "wildcards: drawing=" in line]
+    assert jobs and all(extra.stem.lower() in line for line in jobs), jobs
+
+
+def test_a_wrong_config_value_is_an_error_naming_the_key(tmp_path):
+    (tmp_path / "drawings").mkdir()
+    bad = {"drawings": str(tmp_path / "drawings"), "evolution": {"population": "many"}}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(bad))
+    result = snakemake(tmp_path, "-n", "--configfile", str(tmp_path / "config.yaml"))
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "population" in output and "many" in output
+    unknown = {"drawings": str(tmp_path / "drawings"), "extraction": {"wrking_size": 5}}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(unknown))
+    result = snakemake(tmp_path, "-n", "--configfile", str(tmp_path / "config.yaml"))
+    assert result.returncode != 0 and "wrking_size" in result.stdout + result.stderr
+
+
+def test_character_records_are_valid_json(small_run):
+    work, _, _ = small_run
+    for record in (work / "results").glob("*/character.json"):
+        document = json.loads(record.read_text())
+        assert document["status"] in {"accepted", "refused"}
