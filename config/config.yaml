@@ -77,7 +77,10 @@ skeleton:
   min_inside: 0.97
   # Limb tips stop this far inside the outline (working pixels).
   tip_margin: 1.0
-  max_bones: 24
+  # Most bones (hard cap): a spider's eight long thin legs need about three
+  # bones each to stay inside their strokes; over the cap, splits merge
+  # before any limb is dropped.
+  max_bones: 48
   # The character's height in the physical world (metres).
   character_height_m: 1.0
 

@@ -132,7 +132,7 @@ class SkeletonSettings:
     bend_tolerance: float = 0.03
     min_inside: float = 0.97
     tip_margin: float = 1.0
-    max_bones: int = 24
+    max_bones: int = 48
     character_height_m: float = 1.0
 
     def __post_init__(self):
@@ -175,6 +175,9 @@ class Frame:
         return 0.5 * (1.0 / self.sx + 1.0 / self.sy)
 
 
+THIN_COVERAGE = 0.3  # area coverage above which a working pixel of a thin stroke is kept
+
+
 def working_mask(mask: np.ndarray, settings: SkeletonSettings) -> tuple[np.ndarray, Frame]:
     """Downsample the character's bounding box to the working size (boolean, padded).
 
@@ -204,9 +207,19 @@ def working_mask(mask: np.ndarray, settings: SkeletonSettings) -> tuple[np.ndarr
     small = cv2.resize(crop.astype(np.float32) / 255.0, (tw, th), interpolation=interp)
     pad = max(4, int(np.ceil(3 * settings.blur_sigma)) + 2)
     small = cv2.copyMakeBorder(small, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0.0)
+    area = small
     if settings.blur_sigma > 0:
         small = cv2.GaussianBlur(small, (0, 0), settings.blur_sigma)
     work = small >= 0.5
+    # Strokes narrower than about two working pixels (a pencil leg) fade below 0.5 in the
+    # blur and would fall apart. Add back the unblurred coverage of such thin strokes:
+    # pixels of the area-averaged image at >= THIN_COVERAGE that lie more than one pixel
+    # away from any part thick enough to hold a 3x3 square (so outlines of thick parts
+    # keep their smoothing).
+    low = (area >= THIN_COVERAGE).astype(np.uint8)
+    square = np.ones((3, 3), np.uint8)
+    thick = cv2.dilate(cv2.morphologyEx(low, cv2.MORPH_OPEN, square), square)
+    work |= (low > 0) & (thick == 0)
     if not work.any():
         # A silhouette thinner than the blur: keep its densest working pixel.
         work[np.unravel_index(int(np.argmax(small)), small.shape)] = True
@@ -706,6 +719,42 @@ def inside_fraction(mask: np.ndarray, p, q) -> float:
     return float(np.mean(value >= 0.5 - 1e-9))
 
 
+class _Ridge:
+    """The full-resolution distance transform, to move points onto the silhouette's ridge."""
+
+    def __init__(self, mask: np.ndarray, radius: int):
+        ys, xs = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+        self.y0, self.x0 = int(ys[0]) - 1, int(xs[0]) - 1
+        crop = np.pad(mask[ys[0] : ys[-1] + 1, xs[0] : xs[-1] + 1], 1).astype(np.uint8)
+        self.dt = cv2.distanceTransform(crop, cv2.DIST_L2, 3)
+        self.r = max(1, radius)
+
+    def recentre(self, pts: np.ndarray) -> np.ndarray:
+        """``pts`` (n, 2, full-res px) with the points outside or at the edge (distance below
+        half the window's maximum) moved to the window's ridge pixel centre."""
+        out = np.array(pts, dtype=float, copy=True)
+        h, w = self.dt.shape
+        xi = np.floor(out[:, 0]).astype(int) - self.x0
+        yi = np.floor(out[:, 1]).astype(int) - self.y0
+        inb = (xi >= 0) & (xi < w) & (yi >= 0) & (yi < h)
+        here = np.zeros(len(out))
+        here[inb] = self.dt[yi[inb], xi[inb]]
+        r = self.r
+        for n in np.nonzero(here < max(1.5, 0.5 * r))[0]:
+            x, y = xi[n], yi[n]
+            ya, yb, xa, xb = max(0, y - r), min(h, y + r + 1), max(0, x - r), min(w, x + r + 1)
+            if ya >= yb or xa >= xb:
+                continue
+            win = self.dt[ya:yb, xa:xb]
+            k = int(np.argmax(win))
+            if win.flat[k] > max(here[n], 0.0) * 2 or here[n] <= 0:
+                if win.flat[k] <= 0:
+                    continue
+                ky, kx = divmod(k, win.shape[1])
+                out[n] = (xa + kx + self.x0 + 0.5, ya + ky + self.y0 + 0.5)
+        return out
+
+
 def snap_inside(mask: np.ndarray, xy, radius: int) -> np.ndarray:
     """``xy`` if it lies on a True pixel, else the centre of the nearest True pixel (full-res px)."""
     h, w = mask.shape
@@ -727,19 +776,24 @@ def snap_inside(mask: np.ndarray, xy, radius: int) -> np.ndarray:
         r *= 2
 
 
+def _deviation(path: np.ndarray, i: int, k: int) -> np.ndarray:
+    """Distances of ``path[i..k]`` from the straight chord ``path[i]``-``path[k]`` (same units)."""
+    p, q = path[i], path[k]
+    d = q - p
+    L = np.hypot(*d)
+    seg = path[i : k + 1] - p
+    if L < 1e-9:
+        return np.hypot(*seg.T)
+    return np.abs(seg[:, 0] * d[1] - seg[:, 1] * d[0]) / L
+
+
 def _split_indices(path: np.ndarray, mask: np.ndarray, min_len: float, max_len: float, bend: float,
                    min_inside: float) -> list[int]:
     """Indices into ``path`` (full-res px) where a branch is split into bones, ends included."""
     cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
 
     def deviation(i, k):
-        p, q = path[i], path[k]
-        d = q - p
-        L = np.hypot(*d)
-        seg = path[i : k + 1] - p
-        if L < 1e-9:
-            return np.hypot(*seg.T)
-        return np.abs(seg[:, 0] * d[1] - seg[:, 1] * d[0]) / L
+        return _deviation(path, i, k)
 
     def bends(i, k):
         if k - i < 2:
@@ -762,14 +816,31 @@ def _split_indices(path: np.ndarray, mask: np.ndarray, min_len: float, max_len: 
         out.append(k)
     out = sorted(set(out))
 
-    # inside check: split where the path is farthest from the chord
+    # Inside check: a piece whose chord leaves the silhouette is split where the path is
+    # farthest from the chord when that point is a real corner; along a wobbly thin stroke
+    # (no clear corner) it is cut greedily into the fewest chords that stay inside, each
+    # reaching as far along the path as it can (binary search on the end point).
+    def ok(i, k):
+        return k - i < 2 or inside_fraction(mask, path[i], path[k]) >= min_inside
+
     def inside(i, k):
-        if k - i < 2 or inside_fraction(mask, path[i], path[k]) >= min_inside:
+        if ok(i, k):
             return [i, k]
         m = i + int(np.argmax(deviation(i, k)))
-        if m in (i, k):
-            m = (i + k) // 2
-        return inside(i, m)[:-1] + inside(m, k)
+        if m not in (i, k) and ok(i, m) and ok(m, k):
+            return [i, m, k]
+        out, start = [i], i
+        while not ok(start, k):
+            lo, hi = start + 1, k  # ok(start, lo) holds, ok(start, hi) does not
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                if ok(start, mid):
+                    lo = mid
+                else:
+                    hi = mid
+            out.append(lo)
+            start = lo
+        return out + [k]
 
     final = [out[0]]
     for i, k in zip(out[:-1], out[1:]):
@@ -868,54 +939,142 @@ def skeletonize(mask: np.ndarray, settings: SkeletonSettings = SkeletonSettings(
         joints_xy = np.array([p, q])
         edges = [(0, 1, path)]
 
-    # Snap joints that fall outside the full-resolution mask onto it.
-    joints_xy = np.array([snap_inside(mask, j, snap_r) for j in joints_xy])
+    # The working-size skeleton can cut a concave corner of a thin full-resolution stroke
+    # (the blur fills the corner). Points outside or at the edge of the full-resolution
+    # silhouette are moved onto its ridge nearby (the distance transform's maximum within
+    # about 1.5 working px); limb tips only when they are outside.
+    ridge = _Ridge(mask, int(np.ceil(1.5 * full_per_work)) + 1)
+    deg = np.bincount(np.array([[a, b] for a, b, _ in edges]).ravel(), minlength=len(joints_xy))
+    joints_xy = np.array([snap_inside(mask, j, snap_r) if deg[n] == 1 else ridge.recentre(j[None])[0]
+                          for n, j in enumerate(joints_xy)])
     snapped_edges = []
     for a, b, path in edges:
-        path = path.copy()
+        path = ridge.recentre(path)
         path[0], path[-1] = joints_xy[a], joints_xy[b]
         h, w = mask.shape
         xi = np.clip(np.floor(path[:, 0]).astype(int), 0, w - 1)
         yi = np.clip(np.floor(path[:, 1]).astype(int), 0, h - 1)
-        # Interior points outside (the blur at the working size fills concave corners and
-        # narrow gaps) are dropped, not snapped: snapped points zigzag along the outline.
+        # Interior points still outside are dropped, not snapped: snapped points zigzag
+        # along the outline.
         keep = mask[yi, xi]
         keep[0] = keep[-1] = True
-        snapped_edges.append((a, b, path[keep]))
+        snapped_edges.append((a, b, _dedupe(path[keep]) if keep.sum() > 2 else path[keep]))
     edges = snapped_edges
 
-    def build(max_len_now, bend_now):
-        pts = [tuple(j) for j in joints_xy]
-        bones = []  # (joint a, joint b, path in full px)
-        for a, b, path in edges:
-            idx = _split_indices(path, mask, min_len, max_len_now, bend_now, settings.min_inside)
-            prev = a
-            for i, k in zip(idx[:-1], idx[1:]):
-                if k == len(path) - 1:
-                    nxt = b
-                else:
-                    pts.append(tuple(path[k]))
-                    nxt = len(pts) - 1
-                bones.append((prev, nxt, path[i : k + 1]))
-                prev = nxt
-        return np.array(pts), bones
-
-    factor = 1.0
-    pts, bones = build(max_len, bend)
-    # Too many bones: first split less (longer bones, straighter bends), then drop limbs.
-    while len(bones) > settings.max_bones and factor < 2:
-        factor += 0.5
-        pts, bones = build(max_len * factor, bend * factor)
-    while len(bones) > settings.max_bones and len(edges) > 1:
-        # drop the least protrusive limb (shortest terminal branch)
+    splits = [_split_indices(path, mask, min_len, max_len, bend, settings.min_inside) for _, _, path in edges]
+    # Too many bones: drop the split points that matter least (a merged bone must stay inside;
+    # one that stays within max_bone_length first, then the straightest), and only when no
+    # split point can go, drop the least protrusive limb.
+    while sum(len(s) - 1 for s in splits) > settings.max_bones:
+        best = None
+        for e, (_, _, path) in enumerate(edges):
+            s = splits[e]
+            for m in range(1, len(s) - 1):
+                i, k = s[m - 1], s[m + 1]
+                chord = float(np.hypot(*(path[k] - path[i])))
+                dev = float(_deviation(path, i, k).max())
+                cost = (chord > max_len, dev)
+                if best is not None and cost >= best[0]:
+                    continue
+                if inside_fraction(mask, path[i], path[k]) >= settings.min_inside:
+                    best = (cost, e, m)
+        if best is not None:
+            del splits[best[1]][best[2]]
+            continue
+        if len(edges) <= 1:
+            break
         deg = np.bincount(np.array([[a, b] for a, b, _ in edges]).ravel(), minlength=len(joints_xy))
         cands = [(_path_length(p), i) for i, (a, b, p) in enumerate(edges) if deg[a] == 1 or deg[b] == 1]
         _, drop = min(cands)
+        log.warning("%s: more than %d bones even unsplit; dropping a limb", drawing_name, settings.max_bones)
         edges = [e for i, e in enumerate(edges) if i != drop]
-        pts, bones = build(max_len * factor, bend * factor)
-        # re-index away the dropped limb's free joint
+        splits = [s for i, s in enumerate(splits) if i != drop]
+
+    pts = [tuple(j) for j in joints_xy]
+    bones = []  # (joint a, joint b, path in full px)
+    for (a, b, path), idx in zip(edges, splits):
+        prev = a
+        for i, k in zip(idx[:-1], idx[1:]):
+            if k == len(path) - 1:
+                nxt = b
+            else:
+                pts.append(tuple(path[k]))
+                nxt = len(pts) - 1
+            bones.append((prev, nxt, path[i : k + 1]))
+            prev = nxt
+    pts = np.array(pts)
     bones = _collapse_outside_stubs(mask, pts, bones, min_len, settings.min_inside)
+    pts, bones = _merge_short_bones(mask, pts, bones, min_len, settings.min_inside)
     return _document(mask, settings, drawing_name, pts, bones, dist, frame)
+
+
+def _merge_short_bones(mask, pts, bones, min_len, min_inside):
+    """Remove bones shorter than ``min_len`` (full-res px), shortest first, where possible.
+
+    A short bone is merged with its neighbour along a chain (its joint of
+    degree 2 is dropped) when the merged straight bone stays inside for
+    ``min_inside``; a short bone between two junctions is contracted to the
+    point of the two (or their midpoint) that keeps every bone there inside; a
+    short end bone at a junction (a stub of a limb) is dropped. Bones that
+    cannot be removed so are kept.
+    """
+    pts = np.array(pts, dtype=float)
+    bones = [tuple(b) for b in bones]
+    tried: set = set()
+
+    def blen(b):
+        return float(np.hypot(*(pts[b[1]] - pts[b[0]])))
+
+    def inside(a, b):
+        return inside_fraction(mask, pts[a], pts[b]) >= min_inside
+
+    while len(bones) > 1:
+        short = sorted((blen(b), i) for i, b in enumerate(bones) if blen(b) < min_len and (b[0], b[1]) not in tried)
+        if not short:
+            break
+        _, i = short[0]
+        a, b, path = bones[i]
+        tried.add((a, b))
+        inc: dict[int, list[int]] = {}
+        for k, (x, y, _) in enumerate(bones):
+            inc.setdefault(x, []).append(k)
+            inc.setdefault(y, []).append(k)
+        options = []  # (resulting length, kind, data)
+        for j in (a, b):
+            if len(inc[j]) == 2:
+                k = inc[j][0] if inc[j][1] == i else inc[j][1]
+                x, y, q = bones[k]
+                far = x if y == j else y
+                near = b if j == a else a
+                if inside(far, near):
+                    options.append((float(np.hypot(*(pts[far] - pts[near]))), "chain", (j, k, far, near)))
+        if options:
+            _, _, (j, k, far, near) = min(options, key=lambda o: o[0])
+            q = bones[k][2]
+            q = q if bones[k][1] == j else q[::-1]  # far -> j
+            p = path if a == j else path[::-1]  # j -> near
+            merged = (far, near, np.vstack([q, p[1:]]))
+            bones = [bb for n, bb in enumerate(bones) if n not in (i, k)] + [merged]
+            tried.clear()
+            continue
+        da, db = len(inc[a]), len(inc[b])
+        if min(da, db) == 1 and max(da, db) >= 3:
+            bones.pop(i)
+            tried.clear()
+            continue
+        if da >= 3 and db >= 3:
+            saved = (pts[a].copy(), pts[b].copy())
+            for target in (saved[0], saved[1], 0.5 * (saved[0] + saved[1])):
+                pts[a] = target
+                others = [(a if x == b else x, a if y == b else y, q) for n, (x, y, q) in enumerate(bones) if n != i]
+                if all(inside(x, y) for x, y, _ in others if a in (x, y)):
+                    bones = others
+                    tried.clear()
+                    break
+            else:
+                pts[a] = saved[0]
+                continue
+    return pts, bones
 
 
 def _collapse_outside_stubs(mask, pts, bones, min_len, min_inside):

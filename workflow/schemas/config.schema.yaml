@@ -220,8 +220,11 @@ properties:
         type: integer
         minimum: 1
         maximum: 64
-        description: Most bones in a skeleton.
-        default: 24
+        description: >
+          Most bones in a skeleton (a hard cap). When there would be more, split
+          points are dropped first (never one needed to keep a bone inside the
+          silhouette) and limbs only when no split point can go.
+        default: 48
       character_height_m:
         type: number
         exclusiveMinimum: 0
