@@ -77,6 +77,10 @@ skeleton:
   min_inside: 0.97
   # Limb tips stop this far inside the outline (working pixels).
   tip_margin: 1.0
+  # A terminal branch shorter than this (fraction of the character's height)
+  # and under half the longest way on from its junction is a side branch (a
+  # toe, a foot's corner, a hair strand, a finger) and is pruned.
+  side_branch_length: 0.1
   # Most bones (hard cap): a spider's eight long thin legs need about three
   # bones each to stay inside their strokes; over the cap, splits merge
   # before any limb is dropped.

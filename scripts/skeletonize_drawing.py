@@ -118,6 +118,10 @@ class SkeletonSettings:
     min_inside: a bone's straight segment must lie inside the silhouette for
         at least this fraction of its length, else it is split (0..1).
     tip_margin: limb tips stop this far inside the outline (working pixels).
+    side_branch_length: a terminal branch shorter than this and less than half
+        as long as the longest way on from its junction is a side branch (a
+        toe, a foot's corner, a hair strand, a finger) and is pruned, the one
+        in line with the limb last (fraction of character height).
     max_bones: most bones in a skeleton (count).
     character_height_m: the character's height in the physical world, metres;
         sets pixels_per_metre.
@@ -132,6 +136,7 @@ class SkeletonSettings:
     bend_tolerance: float = 0.03
     min_inside: float = 0.97
     tip_margin: float = 1.0
+    side_branch_length: float = 0.1
     max_bones: int = 48
     character_height_m: float = 1.0
 
@@ -556,23 +561,63 @@ def terminal_edges(graph: Graph) -> list[tuple[int, int, int]]:
     return out
 
 
-def prune_spurs(graph: Graph, spur_ratio: float, min_length: float) -> None:
-    """Remove terminal branches that do not protrude enough (see module docstring), least first."""
+def _depths(graph: Graph, junction: int, inc: dict[int, list[int]]) -> dict[int, float]:
+    """For each branch at ``junction``: the longest path (working px) leaving the junction along it."""
+    out = {}
+    for e in inc[junction]:
+        best, stack = 0.0, [(graph.other(e, junction), e, graph.length(e))]
+        while stack:
+            n, came, d = stack.pop()
+            best = max(best, d)
+            for f in inc.get(n, []):
+                if f != came and d < 1e9:
+                    stack.append((graph.other(f, n), f, d + graph.length(f)))
+        out[e] = best
+    return out
+
+
+def prune_spurs(graph: Graph, spur_ratio: float, min_length: float, side_length: float = 0.0) -> None:
+    """Remove terminal branches that do not protrude enough (see module docstring), least first.
+
+    Also removes *side branches*: a terminal branch reaching less than
+    ``side_length`` working px that is less than half as long as the longest
+    path leaving its junction another way (a toe beside the foot, a foot's
+    corner, a hair strand, a feather, a finger); of a fork, the branch least in
+    line with the limb goes first, so the one continuing it stays.
+    """
     while True:
         graph.dissolve_degree_two()
+        inc = graph.incident()
         worst = None
+        depth_cache: dict[int, dict[int, float]] = {}
         for e, j, end in terminal_edges(graph):
             p = protrusion(graph, e, j)
             rj = graph.radius(graph.nodes[j])
             reach = graph.length(e) + graph.radius(graph.nodes[end])
-            spur = p < spur_ratio * rj or reach < min_length
-            if spur:
-                score = (p / max(rj, 1e-6), e)
-                if worst is None or score < worst:
-                    worst = score
+            if p < spur_ratio * rj or reach < min_length:
+                score = (0, p / max(rj, 1e-6), e)
+            elif reach < side_length:
+                if j not in depth_cache:
+                    depth_cache[j] = _depths(graph, j, inc)
+                others = [d for f, d in depth_cache[j].items() if f != e]
+                stem = max(others) if others else 0.0
+                if reach >= 0.5 * stem:
+                    continue
+                # in line with the stem (the longest other branch): kept longest
+                f_stem = max((f for f in depth_cache[j] if f != e), key=lambda f: depth_cache[j][f])
+                u = graph.oriented_path(e, j)
+                v = graph.oriented_path(f_stem, j)
+                du = u[min(len(u) - 1, 6)] - u[0]
+                dv = v[min(len(v) - 1, 6)] - v[0]
+                cos = float(du @ dv) / max(float(np.hypot(*du) * np.hypot(*dv)), 1e-9)  # -1: in line
+                score = (1, -cos, reach / max(stem, 1e-6), e)
+            else:
+                continue
+            if worst is None or score < worst:
+                worst = score
         if worst is None:
             return
-        graph.edges[worst[1]] = None
+        graph.edges[worst[-1]] = None
 
 
 def largest_tree(graph: Graph) -> None:
@@ -675,7 +720,7 @@ def skeleton_graph_data(mask: np.ndarray, settings: SkeletonSettings = SkeletonS
     contract_short_edges(graph, settings.cluster_radius * size)
     cut_cycles(graph)
     largest_tree(graph)
-    prune_spurs(graph, settings.spur_ratio, settings.min_bone_length * size)
+    prune_spurs(graph, settings.spur_ratio, settings.min_bone_length * size, settings.side_branch_length * size)
     contract_short_edges(graph, settings.min_bone_length * size)
     graph.dissolve_degree_two()
     extend_tips(graph, work, settings.tip_margin)
@@ -729,7 +774,7 @@ class _Ridge:
         self.dt = cv2.distanceTransform(crop, cv2.DIST_L2, 3)
         self.r = max(1, radius)
 
-    def recentre(self, pts: np.ndarray) -> np.ndarray:
+    def recentre(self, pts: np.ndarray, force: bool = False) -> np.ndarray:
         """``pts`` (n, 2, full-res px) with the points outside or at the edge (distance below
         half the window's maximum) moved to the window's ridge pixel centre."""
         out = np.array(pts, dtype=float, copy=True)
@@ -740,19 +785,28 @@ class _Ridge:
         here = np.zeros(len(out))
         here[inb] = self.dt[yi[inb], xi[inb]]
         r = self.r
-        for n in np.nonzero(here < max(1.5, 0.5 * r))[0]:
+        for n in (range(len(out)) if force else np.nonzero(here < max(1.5, 0.5 * r))[0]):
             x, y = xi[n], yi[n]
             ya, yb, xa, xb = max(0, y - r), min(h, y + r + 1), max(0, x - r), min(w, x + r + 1)
             if ya >= yb or xa >= xb:
                 continue
             win = self.dt[ya:yb, xa:xb]
             k = int(np.argmax(win))
-            if win.flat[k] > max(here[n], 0.0) * 2 or here[n] <= 0:
+            if force or win.flat[k] > max(here[n], 0.0) * 2 or here[n] <= 0:
                 if win.flat[k] <= 0:
                     continue
                 ky, kx = divmod(k, win.shape[1])
                 out[n] = (xa + kx + self.x0 + 0.5, ya + ky + self.y0 + 0.5)
         return out
+
+
+def _tip_inside(mask: np.ndarray, xy) -> np.ndarray:
+    """A tip on a True pixel but beyond the continuous outline (bilinear value below 0.5)
+    moved to its pixel's centre, so the bone ending there counts as inside."""
+    xy = np.asarray(xy, float)
+    if inside_fraction(mask, xy, xy) >= 1.0:
+        return xy
+    return np.floor(xy) + 0.5
 
 
 def snap_inside(mask: np.ndarray, xy, radius: int) -> np.ndarray:
@@ -945,8 +999,8 @@ def skeletonize(mask: np.ndarray, settings: SkeletonSettings = SkeletonSettings(
     # about 1.5 working px); limb tips only when they are outside.
     ridge = _Ridge(mask, int(np.ceil(1.5 * full_per_work)) + 1)
     deg = np.bincount(np.array([[a, b] for a, b, _ in edges]).ravel(), minlength=len(joints_xy))
-    joints_xy = np.array([snap_inside(mask, j, snap_r) if deg[n] == 1 else ridge.recentre(j[None])[0]
-                          for n, j in enumerate(joints_xy)])
+    joints_xy = np.array([_tip_inside(mask, snap_inside(mask, j, snap_r)) if deg[n] == 1
+                          else ridge.recentre(j[None])[0] for n, j in enumerate(joints_xy)])
     snapped_edges = []
     for a, b, path in edges:
         path = ridge.recentre(path)
@@ -1003,9 +1057,60 @@ def skeletonize(mask: np.ndarray, settings: SkeletonSettings = SkeletonSettings(
             bones.append((prev, nxt, path[i : k + 1]))
             prev = nxt
     pts = np.array(pts)
-    bones = _collapse_outside_stubs(mask, pts, bones, min_len, settings.min_inside)
     pts, bones = _merge_short_bones(mask, pts, bones, min_len, settings.min_inside)
+    pts, bones = _repair_outside(mask, pts, bones, settings.min_inside)
+    bones = _collapse_outside_stubs(mask, pts, bones, min_len, settings.min_inside)
     return _document(mask, settings, drawing_name, pts, bones, dist, frame)
+
+
+def _repair_outside(mask, pts, bones, min_inside, rounds: int = 64):
+    """Split bones whose straight segment leaves the silhouette at the pixel-path point
+    that keeps both halves most inside (full-res px), while that improves them."""
+    pts = [np.asarray(p, float) for p in pts]
+    bones = list(bones)
+    for _ in range(rounds):
+        bad = [(inside_fraction(mask, pts[a], pts[b]), i) for i, (a, b, _) in enumerate(bones)]
+        bad = [(f, i) for f, i in bad if f < min_inside and len(bones[i][2]) >= 3]
+        if not bad:
+            break
+        changed = False
+        for f, i in sorted(bad):
+            a, b, path = bones[i]
+            # candidates: points of the pixel path, and the silhouette's ridge near the middle
+            mid = 0.5 * (pts[a] + pts[b])
+            ridge_mid = _Ridge(mask, max(2, int(0.5 * np.hypot(*(pts[b] - pts[a]))))).recentre(mid[None], force=True)[0]
+            path = np.vstack([path[:1], path[1:-1], path[-1:]]) if len(path) >= 2 else np.array([pts[a], pts[b]])
+            cand = [path[m] for m in np.unique(np.linspace(1, len(path) - 2, min(max(len(path) - 2, 0), 24)).round().astype(int))
+                    if 0 < m < len(path) - 1] + [ridge_mid]
+            # and a few silhouette pixels around the middle (a corner cut by a short bone)
+            half = 0.5 * float(np.hypot(*(pts[b] - pts[a])))
+            for ox in np.linspace(-half, half, 7):
+                for oy in np.linspace(-half, half, 7):
+                    q = np.floor(mid + (ox, oy)) + 0.5
+                    if inside_fraction(mask, q, q) >= 1.0:
+                        cand.append(q)
+            best = None
+            for q in cand:
+                score = min(inside_fraction(mask, pts[a], q), inside_fraction(mask, q, pts[b]))
+                if best is None or score > best[0]:
+                    best = (score, q)
+            if best is None or best[0] <= f:
+                continue
+            q = best[1]
+            dd = np.hypot(*(path - q).T)
+            m = int(np.argmin(dd))
+            if dd[m] > 1e-6 or m in (0, len(path) - 1):
+                path = np.vstack([path[:1], q[None], path[-1:]])
+                m = 1
+            pts.append(np.asarray(q, float).copy())
+            j = len(pts) - 1
+            bones[i] = (a, j, path[: m + 1])
+            bones.append((j, b, path[m:]))
+            changed = True
+            break
+        if not changed:
+            break
+    return np.array(pts), bones
 
 
 def _merge_short_bones(mask, pts, bones, min_len, min_inside):

@@ -216,6 +216,16 @@ properties:
         minimum: 0
         description: Limb tips stop this far inside the outline, in working pixels.
         default: 1.0
+      side_branch_length:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: >
+          A terminal branch reaching less than this (fraction of the character's
+          height) and less than half as far as the longest way on from its
+          junction is a side branch (a toe, a foot's corner, a hair strand, a
+          finger) and is pruned; of a fork, the branch in line with the limb stays.
+        default: 0.1
       max_bones:
         type: integer
         minimum: 1
