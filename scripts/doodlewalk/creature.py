@@ -108,6 +108,9 @@ _VEC_X = _Box2D.b2Vec2_x_get
 _VEC_Y = _Box2D.b2Vec2_y_get
 _SET_SPEED = _Box2D.b2RevoluteJoint___SetMotorSpeed
 _STEP = _Box2D.b2World_Step
+_CREATE_BODY = _Box2D.b2World___CreateBody
+_CREATE_FIXTURE = _Box2D.b2Body___CreateFixture
+_CREATE_JOINT = _Box2D.b2World___CreateJoint
 _POLYGON_RADIUS = Box2D.b2_polygonRadius
 
 CAUSES = ("completed", "flip", "jitter", "speed", "height")
@@ -379,42 +382,59 @@ class Built:
 
 def build_world(plan: Plan, physics: Mapping[str, Any] | None = None) -> Built:
     """Create a fresh Box2D world holding the ground and ``plan``'s creature, as drawn."""
+    return build_worlds(plan, physics, 1)[0]
+
+
+def build_worlds(plan: Plan, physics: Mapping[str, Any] | None = None, n: int = 1) -> list[Built]:
+    """Create ``n`` fresh, identical Box2D worlds, each holding the ground and ``plan``'s creature.
+
+    The body, fixture and joint definitions are made once and reused for every world (Box2D
+    copies them), which makes building a world about twice as fast as with keyword
+    arguments; every world is the same as one built alone.
+    """
     physics = physics_settings(physics)
-    world = Box2D.b2World(gravity=(0.0, -float(physics["gravity_m_s2"])), doSleep=False)
-    ground = world.CreateStaticBody(position=(0.0, 0.0))
-    ground.CreateEdgeFixture(vertices=[(-1000.0, 0.0), (1000.0, 0.0)],
-                             friction=float(physics["ground_friction"]))
+    gravity = (0.0, -float(physics["gravity_m_s2"]))
+    ground_def = Box2D.b2BodyDef(type=Box2D.b2_staticBody, position=(0.0, 0.0))
+    ground_shape = Box2D.b2EdgeShape(vertices=[(-1000.0, 0.0), (1000.0, 0.0)])
+    ground_fixture = Box2D.b2FixtureDef(shape=ground_shape, friction=float(physics["ground_friction"]))
     self_collide = bool(physics["self_collision"])
-    bodies = []
+    body_defs, shapes, fixture_defs = [], [], []
     for b in range(plan.n_bones):
-        body = world.CreateDynamicBody(position=tuple(plan.centres[b]), angle=float(plan.angles[b]))
-        fixture = Box2D.b2FixtureDef(
-            shape=Box2D.b2PolygonShape(vertices=[tuple(v) for v in plan.polygons[b]]),
-            density=float(physics["density_kg_m2"]),
-            friction=float(physics["friction"]),
-            restitution=float(physics["restitution"]),
-        )
+        body_defs.append(Box2D.b2BodyDef(type=Box2D.b2_dynamicBody, position=tuple(plan.centres[b]),
+                                         angle=float(plan.angles[b])))
+        shapes.append(Box2D.b2PolygonShape(vertices=[tuple(v) for v in plan.polygons[b]]))
+        fixture = Box2D.b2FixtureDef(shape=shapes[-1], density=float(physics["density_kg_m2"]),
+                                     friction=float(physics["friction"]),
+                                     restitution=float(physics["restitution"]))
         # A negative shared group never collides within itself; the ground's group is 0.
         fixture.filter.groupIndex = 0 if self_collide else -1
-        body.CreateFixture(fixture)
-        bodies.append(body)
-    weight = sum(body.mass for body in bodies) * float(physics["gravity_m_s2"])
-    joints = []
-    for k in range(plan.n_joints):
-        child = int(plan.joint_child[k])
-        joints.append(world.CreateRevoluteJoint(
-            bodyA=bodies[int(plan.joint_parent[k])],
-            bodyB=bodies[child],
-            anchor=tuple(plan.anchors[k]),
-            collideConnected=False,
-            enableLimit=True,
-            lowerAngle=-float(physics["joint_range_rad"]),
-            upperAngle=float(physics["joint_range_rad"]),
-            enableMotor=True,
-            motorSpeed=0.0,
-            maxMotorTorque=float(physics["motor_torque"]) * weight * float(plan.lengths[child]),
-        ))
-    return Built(world, bodies, joints)
+        fixture_defs.append(fixture)
+    joint_defs: list = []
+    builts = []
+    for _ in range(n):
+        world = Box2D.b2World(gravity=gravity, doSleep=False)
+        ground = _CREATE_BODY(world, ground_def)
+        _CREATE_FIXTURE(ground, ground_fixture)
+        bodies = [_CREATE_BODY(world, d) for d in body_defs]
+        for body, fixture in zip(bodies, fixture_defs):
+            _CREATE_FIXTURE(body, fixture)
+        if not joint_defs and plan.n_joints:
+            weight = sum(body.mass for body in bodies) * float(physics["gravity_m_s2"])
+            for k in range(plan.n_joints):
+                child = int(plan.joint_child[k])
+                joint_defs.append(Box2D.b2RevoluteJointDef(
+                    bodyA=bodies[int(plan.joint_parent[k])], bodyB=bodies[child], anchor=tuple(plan.anchors[k]),
+                    collideConnected=False, enableLimit=True,
+                    lowerAngle=-float(physics["joint_range_rad"]), upperAngle=float(physics["joint_range_rad"]),
+                    enableMotor=True, motorSpeed=0.0,
+                    maxMotorTorque=float(physics["motor_torque"]) * weight * float(plan.lengths[child])))
+        joints = []
+        for k, joint_def in enumerate(joint_defs):
+            # Same local anchors and reference angle in every world: only the bodies change.
+            joint_def.bodyA, joint_def.bodyB = bodies[int(plan.joint_parent[k])], bodies[int(plan.joint_child[k])]
+            joints.append(_CREATE_JOINT(world, joint_def))
+        builts.append(Built(world, bodies, joints))
+    return builts
 
 
 def creature_weight(plan: Plan, physics: Mapping[str, Any] | None = None) -> float:
@@ -464,6 +484,7 @@ def simulate(
     stop_on_early_end: bool = True,
     record_every: int = 0,
     motors: bool = True,
+    command_log: list | None = None,
 ) -> tuple[Evaluation, dict[str, np.ndarray] | None]:
     """Simulate a batch of genomes (N, n_weights) on ``plan``, one Box2D world each, in lock-step.
 
@@ -473,7 +494,9 @@ def simulate(
     ``positions`` (F, N, B, 2) m and ``angles`` (F, N, B) rad of every bone's body. With
     ``stop_on_early_end=False`` ended individuals keep moving (for replays); their score is
     still the one at the moment they ended. ``motors=False`` gives the joints no torque
-    (a passive body), for tests.
+    (a passive body), for tests. A ``command_log`` list receives, per control step, the step
+    number and the motor speeds written (rad/s, one row per individual still stepped), so
+    a benchmark can replay the same physics without the controller.
 
     Per step, the whole batch's state is read from Box2D with one ``map`` per quantity
     (body angles, root positions), the networks run as one batched numpy product, the
@@ -502,7 +525,7 @@ def simulate(
     decay = math.exp(-dt / 1.0)
     motor_speed = float(physics["motor_max_speed_rad_s"])
 
-    builts = [build_world(plan, physics) for _ in range(n)]
+    builts = build_worlds(plan, physics, n)
     if not motors:
         for built in builts:
             for joint in built.joints:
@@ -527,11 +550,16 @@ def simulate(
     end_com = np.zeros((n, 2))
     deviation_total = np.zeros((n, n_j + 1))
 
-    # State of the individuals still stepped (rows follow `ids`).
+    # State of the individuals still stepped (rows follow `ids`). The network's inputs are
+    # computed in place, in their columns of `inputs` (features, rise, vx, vy, root turn
+    # rate, clock, 1), and the per-step buffers are reused: the inner loop's cost is numpy's
+    # per-call overhead, so fewer calls and no allocations are what counts.
     ids = np.arange(n)
     scored = np.ones(n, dtype=bool)
+    all_scored = True
     prev_angles = np.repeat(plan.angles[None, :], n, 0)
-    prev_root = np.repeat(plan.centres[root][None, :], n, 0)
+    prev_x = np.full(n, plan.centres[root, 0])
+    prev_y = np.full(n, plan.centres[root, 1])
     direction = np.zeros((n, n_j))
     extreme = np.zeros((n, n_j))
     changes = np.zeros((n, n_j))
@@ -540,6 +568,8 @@ def simulate(
     inputs = np.ones((n, n_in + 1))
     hidden = np.ones((n, layout.n_hidden + 1))
     blob_out = np.zeros(n)
+    c_rise, c_vx, c_vy, c_turn = n_j + 1, n_j + 2, n_j + 3, n_j + 4
+    max_speed2 = max_speed * max_speed
 
     recording = None
     if record_every > 0:
@@ -551,8 +581,14 @@ def simulate(
         return ([builts[i].world for i in members], [b for i in members for b in builts[i].bodies],
                 [builts[i].bodies[root] for i in members], [j for i in members for j in builts[i].joints])
 
+    def buffers(m):
+        return (np.empty((m, n_b)), np.empty((m, n_j + 1)), np.empty((m, n_j)), np.empty((m, n_j)),
+                np.empty((m, n_j), dtype=bool), np.empty((m, n_j), dtype=bool), np.empty((m, n_j), dtype=bool),
+                np.empty((m, n_j), dtype=bool), np.empty(m))
+
     worlds, bodies, roots, joints = flat_lists(ids)
     m = n
+    turn, absolute, shifted, tmp, pos, neg, down, up, speed2 = buffers(m)
     for k in range(n_steps + 1):
         angles = np.fromiter(map(_BODY_ANGLE, bodies), float, m * n_b).reshape(m, n_b)
         positions = list(map(_BODY_POSITION, roots))
@@ -561,41 +597,66 @@ def simulate(
         if recording is not None and k % record_every == 0:
             recording["angles"][k // record_every, ids] = angles
             recording["positions"][k // record_every, ids] = _body_positions(builts, ids, n_b)
-        features = angles[:, child_of]  # (m, J + 1): joint angles, root turn
-        features[:, :n_j] -= angles[:, parent_of]
+        features = inputs[:, :n_j + 1]  # joint angles, root turn (a view)
+        np.take(angles, child_of, axis=1, out=features, mode="clip")
+        if n_j:
+            features[:, :n_j] -= angles[:, parent_of]
         features -= feature_rest
-        turn = angles - prev_angles
-        vx = (root_x - prev_root[:, 0]) / dt
-        vy = (root_y - prev_root[:, 1]) / dt
-        prev_angles = angles
-        prev_root = np.stack([root_x, root_y], axis=1)
-        rise = root_y - y0
+        np.subtract(angles, prev_angles, out=turn)
+        vx, vy, rise = inputs[:, c_vx], inputs[:, c_vy], inputs[:, c_rise]
+        np.subtract(root_x, prev_x, out=vx)
+        vx /= dt
+        np.subtract(root_y, prev_y, out=vy)
+        vy /= dt
+        np.divide(turn[:, root], dt, out=inputs[:, c_turn])
+        np.subtract(root_y, y0, out=rise)
+        prev_angles, prev_x, prev_y = angles, root_x, root_y
 
         if k > 0:
-            q = features[:, :n_j]
             if n_j:
+                q = features[:, :n_j]
                 # Direction reversals with hysteresis: a joint has turned back once it has moved
                 # back by `hysteresis` from its last extreme (a joint resting at a limit wobbles
                 # by less than that and does not count).
-                ext = np.where(direction > 0, np.maximum(extreme, q),
-                               np.where(direction < 0, np.minimum(extreme, q), extreme))
-                down = (direction >= 0) & (q < ext - hysteresis)
-                up = (direction <= 0) & (q > ext + hysteresis)
-                changes = changes * decay + ((down & (direction > 0)) | (up & (direction < 0)))
-                direction = np.where(down, -1.0, np.where(up, 1.0, direction))
-                extreme = np.where(down | up, q, ext)
+                np.greater(direction, 0.0, out=pos)
+                np.less(direction, 0.0, out=neg)
+                np.maximum(extreme, q, out=extreme, where=pos)
+                np.minimum(extreme, q, out=extreme, where=neg)
+                np.subtract(extreme, hysteresis, out=shifted)
+                np.less(q, shifted, out=down)
+                np.add(extreme, hysteresis, out=shifted)
+                np.greater(q, shifted, out=up)
+                down &= ~neg
+                up &= ~pos
+                pos &= down
+                neg &= up
+                pos |= neg  # reversals
+                changes *= decay
+                changes += pos
+                np.copyto(direction, -1.0, where=down)
+                np.copyto(direction, 1.0, where=up)
+                down |= up
+                np.copyto(extreme, q, where=down)
                 # Summed per column over time; averaged over joints per individual at the end.
-                deviation += np.abs(features) * scored[:, None]
+                np.abs(features, out=absolute)
+                if not all_scored:
+                    absolute *= scored[:, None]
+                deviation += absolute
             else:
                 deviation[:, 0] += np.abs(_wrap(features[:, 0])) * scored
 
-            fast = (vx * vx + vy * vy > max_speed * max_speed) | (np.abs(turn).max(axis=1) > max_turn)
+            np.multiply(vx, vx, out=speed2)
+            speed2 += vy * vy
+            np.abs(turn, out=turn)
+            fast = (speed2 > max_speed2) | (turn.max(axis=1) > max_turn)
             if k % check_every == 0:
                 fast |= _max_body_speed(builts, ids) > max_speed
             flipped = np.abs(features[:, n_j]) > flip_limit
             high = rise > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
-            bad = (fast | flipped | high | jittery) & scored
+            bad = fast | flipped | high | jittery
+            if not all_scored:
+                bad &= scored
             if bad.any():
                 rule = np.where(fast, SPEED, np.where(high, HEIGHT, np.where(jittery, JITTER, FLIP)))
                 rows = np.flatnonzero(bad)
@@ -605,37 +666,37 @@ def simulate(
                 end_com[who] = _centres_of_mass(builts, who, masses)
                 deviation_total[who] = deviation[rows]
                 scored[rows] = False
+                all_scored = False
                 if stop_on_early_end:
                     keep = scored
                     ids, scored = ids[keep], scored[keep]
-                    (angles, features, root_y, vx, vy, turn, rise, prev_angles, prev_root, direction,
-                     extreme, changes, deviation, w1, w2, inputs, hidden, blob_out) = (
-                        a[keep] for a in (angles, features, root_y, vx, vy, turn, rise, prev_angles,
-                                          prev_root, direction, extreme, changes, deviation, w1, w2,
-                                          inputs, hidden, blob_out))
+                    all_scored = True
+                    (prev_angles, prev_x, prev_y, direction, extreme, changes, deviation, w1, w2, inputs,
+                     hidden, blob_out) = (
+                        a[keep] for a in (prev_angles, prev_x, prev_y, direction, extreme, changes, deviation,
+                                          w1, w2, inputs, hidden, blob_out))
                     worlds, bodies, roots, joints = flat_lists(ids)
                     m = len(ids)
                     if m == 0:
                         break
+                    turn, absolute, shifted, tmp, pos, neg, down, up, speed2 = buffers(m)
         if k == n_steps:
             break
 
         if k % control_every == 0:
-            inputs[:, :n_j + 1] = features
-            inputs[:, n_j + 1] = rise
-            inputs[:, n_j + 2] = vx
-            inputs[:, n_j + 3] = vy
-            inputs[:, n_j + 4] = turn[:, root] / dt
             if clock > 0:
                 phase = 2.0 * math.pi * clock * k * dt
                 inputs[:, n_j + 5] = math.sin(phase)
                 inputs[:, n_j + 6] = math.cos(phase)
-            hidden[:, :-1] = np.tanh(np.matmul(inputs[:, None, :], w1)[:, 0])
+            np.tanh(np.matmul(inputs[:, None, :], w1)[:, 0], out=hidden[:, :-1])
             out = np.tanh(np.matmul(hidden[:, None, :], w2)[:, 0])
+            out *= motor_speed
+            if command_log is not None:
+                command_log.append((k, out.copy()))
             if n_j:
-                deque(map(_SET_SPEED, joints, (out * motor_speed).ravel().tolist()), maxlen=0)
+                deque(map(_SET_SPEED, joints, out.ravel().tolist()), maxlen=0)
             else:
-                blob_out = out[:, 0] * motor_speed
+                blob_out = out[:, 0]
         if not n_j:
             actual = np.fromiter(map(_BODY_OMEGA, roots), float, m)
             torque = np.clip(blob_gain * (blob_out - actual), -blob_tau, blob_tau)
