@@ -303,8 +303,8 @@ strokes = st.lists(
     min_size=1, max_size=6)
 
 
-@pytest.mark.xfail(reason="known weakness: thin strokes meeting at acute concave corners can leave a short "
-                   "bone partly outside the full-resolution silhouette", strict=False)
+@pytest.mark.xfail(reason="known weakness: on masks only a few pixels across, a bone of a few pixels at a "
+                   "concave corner can still leave the full-resolution silhouette", strict=False)
 @hsettings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(strokes)
 def test_random_unions_of_strokes_give_valid_trees(parts):
@@ -341,8 +341,9 @@ def _ground_truth():
     return sorted(p for p in GROUND_TRUTH.glob("*.png") if p.with_suffix(".json").exists())
 
 
-@pytest.mark.xfail(reason="known weakness: 70 % within one on the first 40 generated drawings (target 90 %): "
-                   "8-9-legged bugs exceed max_bones and lose legs; birds and persons get extra tips", strict=False)
+@pytest.mark.xfail(reason="known weakness: 85 % within one on the first 40 generated drawings (target 90 %): "
+                   "a round head or abdomen gets no tip, hair and a dress's corners still give extra tips, "
+                   "a spider's knees can fork", strict=False)
 def test_ground_truth_tip_counts():
     items = _ground_truth()
     if not items:

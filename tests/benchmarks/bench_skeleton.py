@@ -6,8 +6,11 @@ For every generated study drawing (``study/ground_truth/<name>.png`` with its
 ``<name>.json`` giving ``n_limb_tips``) it reads the mask PNG, skeletonizes it
 and compares the number of skeleton end points (joints of degree 1) with the
 true limb-tip count. It prints one row per drawing (name, true tips, found
-tips, within one, bones, time in ms including reading the PNG) and a summary
-(fraction within one, mean and max time), then times a 4032x3024 mask (a
+tips, within one, bones, inside-rule violations, bone-length violations, time
+in ms including reading the PNG) and a summary (fraction within one,
+violations, mean and max time), once for the ground-truth silhouettes and once
+for the masks the pipeline extracted from the photos
+(``results/<name>/mask.png``, when present), then times a 4032x3024 mask (a
 ground-truth mask, or a synthetic stick figure when there is none, upscaled
 and written to a temporary PNG). Times are also given as a ratio to reading
 the PNG alone, the baseline measured in the same run. Not a test: it asserts
@@ -48,23 +51,52 @@ def tips(skeleton: dict) -> int:
     return sum(j["degree"] == 1 for j in skeleton["joints"])
 
 
-def main(argv: list[str]) -> int:
-    folder = Path(argv[0]) if argv else REPO / "study" / "ground_truth"
-    items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
-    rows, times = [], []
-    sk.skeletonize(__import__("test_skeleton").stick_figure(), SETTINGS, "warm-up")  # imports, caches
-    print(f"{'drawing':32s} {'true':>4s} {'found':>5s} {'ok':>3s} {'bones':>5s} {'ms':>7s}")
-    for path in items:
-        truth = int(json.loads(path.with_suffix(".json").read_text())["n_limb_tips"])
+def violations(skeleton: dict, mask: np.ndarray) -> tuple[int, int]:
+    """(joints outside + bones < 95 % inside, bones outside [min, max] bone length) of one skeleton."""
+    pts = np.array([[j["x"], j["y"]] for j in skeleton["joints"]])
+    h, w = mask.shape
+    outside = sum(not (0 <= int(x) < w and 0 <= int(y) < h and mask[int(y), int(x)]) for x, y in pts)
+    ys, xs = np.nonzero(mask)
+    size = max(np.ptp(xs) + 1, np.ptp(ys) + 1)
+    bad_len = 0
+    for b in skeleton["bones"]:
+        a, c = b["joints"]
+        outside += sk.inside_fraction(mask, pts[a], pts[c]) < 0.95
+        r = b["length"] / size
+        bad_len += not (0.999 * SETTINGS.min_bone_length <= r <= 1.001 * SETTINGS.max_bone_length)
+    return int(outside), int(bad_len)
+
+
+def table(title: str, items: list[tuple[str, Path, int]]) -> None:
+    """One row per drawing and a summary, for masks at the given paths."""
+    print(f"\n{title}")
+    print(f"{'drawing':32s} {'true':>4s} {'found':>5s} {'ok':>3s} {'bones':>5s} {'out':>3s} {'len':>3s} {'ms':>7s}")
+    rows, times, outs, lens = [], [], [], []
+    for name, path, truth in items:
         skeleton, ms, _ = timed(path)
         found = tips(skeleton)
         ok = abs(found - truth) <= 1
-        rows.append(ok)
-        times.append(ms)
-        print(f"{path.stem:32s} {truth:4d} {found:5d} {'yes' if ok else 'NO':>3s} {len(skeleton['bones']):5d} {ms:7.1f}")
-    if rows:
-        print(f"\n{len(rows)} drawings: tips within one for {np.mean(rows):.0%}; "
-              f"time mean {np.mean(times):.1f} ms, max {np.max(times):.1f} ms (target <= 300 ms)")
+        out, bad_len = violations(skeleton, read_mask(path))
+        rows.append(ok), times.append(ms), outs.append(out), lens.append(bad_len)
+        print(f"{name:32s} {truth:4d} {found:5d} {'yes' if ok else 'NO':>3s} {len(skeleton['bones']):5d} "
+              f"{out:3d} {bad_len:3d} {ms:7.1f}")
+    print(f"{len(rows)} drawings: tips within one for {np.mean(rows):.0%}; inside-rule violations in "
+          f"{sum(o > 0 for o in outs)} drawings ({sum(outs)} joints/bones); bone-length violations in "
+          f"{sum(n > 0 for n in lens)} drawings ({sum(lens)} bones); "
+          f"time mean {np.mean(times):.1f} ms, max {np.max(times):.1f} ms (target <= 300 ms)")
+
+
+def main(argv: list[str]) -> int:
+    folder = Path(argv[0]) if argv else REPO / "study" / "ground_truth"
+    items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
+    sk.skeletonize(__import__("test_skeleton").stick_figure(), SETTINGS, "warm-up")  # imports, caches
+    truth = {p.stem: int(json.loads(p.with_suffix(".json").read_text())["n_limb_tips"]) for p in items}
+    if items:
+        table("ground-truth silhouettes (study/ground_truth/<name>.png)", [(p.stem, p, truth[p.stem]) for p in items])
+        piped = [(n, REPO / "results" / n / "mask.png", t) for n, t in truth.items()
+                 if (REPO / "results" / n / "mask.png").exists()]
+        if piped:
+            table("masks the pipeline extracted from the photos (results/<name>/mask.png)", piped)
     else:
         print(f"(no ground truth in {folder})")
 
