@@ -2,9 +2,10 @@
 
 Input ``results/{drawing}/skeleton.json``; output ``results/{drawing}/seed{seed}/genome.npz``.
 An optimizer (nevergrad's, or :class:`GeneticAlgorithm`, the paper's revonet set-up) asks
-for a population of genomes (controller weights), the whole population is simulated at once
-(:mod:`doodlewalk.creature`, split over ``threads`` processes), and the optimizer is told the
-fitnesses (it minimises ``-fitness``), for ``evolution.generations`` generations.
+for a population of genomes (controller weights), the population is simulated in batches
+(:mod:`doodlewalk.creature`; on ``threads`` processes that share the generation's genomes and
+refill their batches as runs end, see :class:`PopulationEvaluator`), and the optimizer is told
+the fitnesses (it minimises ``-fitness``), for ``evolution.generations`` generations.
 
 The genome NPZ holds, in this order: ``weights`` (the best genome found, float64),
 ``layout`` (JSON: n_inputs, n_hidden, n_outputs), ``settings`` (JSON of the full settings
@@ -20,6 +21,7 @@ members except ``wall_time_s``.
 import argparse
 import io
 import json
+import math
 import multiprocessing
 import sys
 import time
@@ -144,35 +146,67 @@ def make_optimizer(name: str, dimension: int, evolution: Mapping[str, Any], seed
 _WORKER: dict[str, Any] = {}
 
 
-def _worker_init(plan: creature.Plan, settings: dict) -> None:
-    _WORKER["plan"], _WORKER["settings"] = plan, settings
+def _worker_init(plan: creature.Plan, settings: dict, counter) -> None:
+    _WORKER["plan"], _WORKER["settings"], _WORKER["counter"] = plan, settings, counter
 
 
-def _worker_evaluate(genomes: np.ndarray) -> creature.Evaluation:
-    return creature.evaluate(_WORKER["plan"], genomes, _WORKER["settings"])
+def _worker_evaluate(task: tuple[np.ndarray, int]) -> tuple[np.ndarray, creature.Evaluation]:
+    """Simulate genomes taken from the generation's shared counter, at most ``pool_size`` at a time."""
+    genomes, pool_size = task
+    counter, n = _WORKER["counter"], len(genomes)
+    taken: list[int] = []
+
+    def take() -> int | None:
+        with counter.get_lock():
+            i = counter.value
+            if i >= n:
+                return None
+            counter.value = i + 1
+        taken.append(i)
+        return i
+
+    evaluation, _ = creature.simulate(_WORKER["plan"], genomes, _WORKER["settings"], take=take, pool_size=pool_size)
+    rows = np.array(taken, dtype=int)
+    return rows, creature.Evaluation(*(getattr(evaluation, f)[rows] for f in creature.Evaluation.FIELDS))
 
 
 class PopulationEvaluator:
-    """Evaluate populations of genomes, split into ``processes`` contiguous shares.
+    """Evaluate populations of genomes on ``processes`` processes that share the work.
 
-    Each process steps its share's worlds in lock-step. Since every individual has its own
-    world, the split does not change any fitness. Use as a context manager (closes the pool).
+    With one process the population is stepped in lock-step. With more, every process keeps a
+    pool of at most ``pool_fraction`` x population / processes individuals in lock-step and,
+    whenever some end (most runs of early generations end within a second), starts the next
+    genome not yet taken by any process (a shared counter), so that the processes stay busy
+    with full batches and finish a generation together. Since every individual has its own
+    world and its own step count, which process simulates it, when, and beside whom, does not
+    change any fitness. Use as a context manager (closes the pool).
     """
 
-    def __init__(self, plan: creature.Plan, settings: Mapping[str, Any], processes: int = 1) -> None:
+    def __init__(self, plan: creature.Plan, settings: Mapping[str, Any], processes: int = 1,
+                 pool_fraction: float = 0.6) -> None:
         self.plan, self.settings = plan, creature.full_settings(settings)
         self.processes = max(int(processes), 1)
+        self.pool_fraction = float(pool_fraction)
         self._pool = None
         if self.processes > 1:
             context = multiprocessing.get_context("fork")
-            self._pool = context.Pool(self.processes, initializer=_worker_init, initargs=(self.plan, self.settings))
+            self._counter = context.Value("l", 0)
+            self._pool = context.Pool(self.processes, initializer=_worker_init,
+                                      initargs=(self.plan, self.settings, self._counter))
 
     def __call__(self, genomes: np.ndarray) -> creature.Evaluation:
         genomes = np.asarray(genomes, dtype=float)
         if self._pool is None or len(genomes) < 2:
             return creature.evaluate(self.plan, genomes, self.settings)
-        shares = [s for s in np.array_split(genomes, self.processes) if len(s)]
-        return creature.Evaluation.concatenate(self._pool.map(_worker_evaluate, shares))
+        self._counter.value = 0
+        pool_size = max(int(math.ceil(self.pool_fraction * len(genomes) / self.processes)), 1)
+        parts = self._pool.map(_worker_evaluate, [(genomes, pool_size)] * self.processes, chunksize=1)
+        rows = np.concatenate([r for r, _ in parts])
+        merged = creature.Evaluation.concatenate([e for _, e in parts])
+        order = np.argsort(rows)
+        if not np.array_equal(rows[order], np.arange(len(genomes))):
+            raise RuntimeError("the processes did not simulate every genome exactly once")
+        return creature.Evaluation(*(getattr(merged, f)[order] for f in creature.Evaluation.FIELDS))
 
     def close(self) -> None:
         if self._pool is not None:

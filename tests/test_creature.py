@@ -223,3 +223,21 @@ def test_parts_as_wide_as_long_build_valid_polygons(length_px, width_px):
     edges = np.roll(plan.polygons, -1, axis=1) - plan.polygons
     assert np.all(np.hypot(edges[..., 0], edges[..., 1]) > 1e-4)
     build_world(plan)
+
+
+@pytest.mark.parametrize("kind", ("stick", "blob"))
+def test_pooled_individuals_score_as_in_lock_step(kind):
+    """Starting genomes whenever a place in the batch frees up changes no result."""
+    plan = creature.plan_creature(skeleton(kind))
+    settings = {"evolution": {"clock_hz": 1.0, "control_every": 2, "check_every": 4, "max_speed_m_s": 0.4}}
+    batch = genomes(plan, 12, seed=2, scale=0.5, settings=settings)
+    together = creature.evaluate(plan, batch, settings, 2.0)
+    order = iter([7, 3, 11, 0, 1, 2, 4, 5, 6, 8, 9, 10])
+    pooled, _ = creature.simulate(plan, batch, settings, 2.0, take=lambda: next(order, None), pool_size=4)
+    for field in creature.Evaluation.FIELDS:
+        assert np.array_equal(getattr(pooled, field), getattr(together, field)), field
+    assert len(set(together.steps.tolist())) > 1  # runs of different lengths were pooled
+    first = iter([5, 1])
+    partial, _ = creature.simulate(plan, batch, settings, 2.0, take=lambda: next(first, None), pool_size=1)
+    assert np.array_equal(np.flatnonzero(partial.steps >= 0), [1, 5])
+    assert partial.fitness[5] == together.fitness[5]

@@ -90,7 +90,7 @@ import math
 from collections import deque
 from dataclasses import dataclass, field
 from itertools import repeat
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 import Box2D
@@ -128,9 +128,9 @@ DEFAULT_PHYSICS: dict[str, Any] = {
     "restitution": 0.0,
     "min_part_m": 0.02,
     "self_collision": False,
-    "joint_range_rad": 1.0,
-    "motor_max_speed_rad_s": 6.0,
-    "motor_torque": 2.0,
+    "joint_range_rad": 0.5,
+    "motor_max_speed_rad_s": 2.0,
+    "motor_torque": 1.0,
     "blob_gain": 5.0,
 }
 """Physics settings (the config's ``physics`` section); see :func:`physics_settings`."""
@@ -382,59 +382,69 @@ class Built:
 
 def build_world(plan: Plan, physics: Mapping[str, Any] | None = None) -> Built:
     """Create a fresh Box2D world holding the ground and ``plan``'s creature, as drawn."""
-    return build_worlds(plan, physics, 1)[0]
+    return Blueprint(plan, physics).build()
 
 
 def build_worlds(plan: Plan, physics: Mapping[str, Any] | None = None, n: int = 1) -> list[Built]:
-    """Create ``n`` fresh, identical Box2D worlds, each holding the ground and ``plan``'s creature.
+    """Create ``n`` fresh, identical Box2D worlds, each holding the ground and ``plan``'s creature."""
+    blueprint = Blueprint(plan, physics)
+    return [blueprint.build() for _ in range(n)]
 
-    The body, fixture and joint definitions are made once and reused for every world (Box2D
-    copies them), which makes building a world about twice as fast as with keyword
-    arguments; every world is the same as one built alone.
+
+class Blueprint:
+    """Box2D definitions of ``plan``'s world, made once and reused for every world built.
+
+    Box2D copies a definition when it creates a body, fixture or joint, so reusing them makes
+    building a world about twice as fast as with keyword arguments, and every world is the
+    same as one built alone.
     """
-    physics = physics_settings(physics)
-    gravity = (0.0, -float(physics["gravity_m_s2"]))
-    ground_def = Box2D.b2BodyDef(type=Box2D.b2_staticBody, position=(0.0, 0.0))
-    ground_shape = Box2D.b2EdgeShape(vertices=[(-1000.0, 0.0), (1000.0, 0.0)])
-    ground_fixture = Box2D.b2FixtureDef(shape=ground_shape, friction=float(physics["ground_friction"]))
-    self_collide = bool(physics["self_collision"])
-    body_defs, shapes, fixture_defs = [], [], []
-    for b in range(plan.n_bones):
-        body_defs.append(Box2D.b2BodyDef(type=Box2D.b2_dynamicBody, position=tuple(plan.centres[b]),
-                                         angle=float(plan.angles[b])))
-        shapes.append(Box2D.b2PolygonShape(vertices=[tuple(v) for v in plan.polygons[b]]))
-        fixture = Box2D.b2FixtureDef(shape=shapes[-1], density=float(physics["density_kg_m2"]),
-                                     friction=float(physics["friction"]),
-                                     restitution=float(physics["restitution"]))
-        # A negative shared group never collides within itself; the ground's group is 0.
-        fixture.filter.groupIndex = 0 if self_collide else -1
-        fixture_defs.append(fixture)
-    joint_defs: list = []
-    builts = []
-    for _ in range(n):
-        world = Box2D.b2World(gravity=gravity, doSleep=False)
-        ground = _CREATE_BODY(world, ground_def)
-        _CREATE_FIXTURE(ground, ground_fixture)
-        bodies = [_CREATE_BODY(world, d) for d in body_defs]
-        for body, fixture in zip(bodies, fixture_defs):
-            _CREATE_FIXTURE(body, fixture)
-        if not joint_defs and plan.n_joints:
+
+    def __init__(self, plan: Plan, physics: Mapping[str, Any] | None = None) -> None:
+        physics = physics_settings(physics)
+        self.plan = plan
+        self.gravity = (0.0, -float(physics["gravity_m_s2"]))
+        self.ground_def = Box2D.b2BodyDef(type=Box2D.b2_staticBody, position=(0.0, 0.0))
+        self._ground_shape = Box2D.b2EdgeShape(vertices=[(-1000.0, 0.0), (1000.0, 0.0)])
+        self.ground_fixture = Box2D.b2FixtureDef(shape=self._ground_shape, friction=float(physics["ground_friction"]))
+        self_collide = bool(physics["self_collision"])
+        self.body_defs, self._shapes, self.fixture_defs = [], [], []
+        for b in range(plan.n_bones):
+            self.body_defs.append(Box2D.b2BodyDef(type=Box2D.b2_dynamicBody, position=tuple(plan.centres[b]),
+                                                  angle=float(plan.angles[b])))
+            self._shapes.append(Box2D.b2PolygonShape(vertices=[tuple(v) for v in plan.polygons[b]]))
+            fixture = Box2D.b2FixtureDef(shape=self._shapes[-1], density=float(physics["density_kg_m2"]),
+                                         friction=float(physics["friction"]),
+                                         restitution=float(physics["restitution"]))
+            # A negative shared group never collides within itself; the ground's group is 0.
+            fixture.filter.groupIndex = 0 if self_collide else -1
+            self.fixture_defs.append(fixture)
+        self.parents = [int(p) for p in plan.joint_parent]
+        self.children = [int(c) for c in plan.joint_child]
+        self.joint_defs: list = []
+        self._physics = physics
+
+    def build(self) -> Built:
+        """A fresh world with the ground and the creature as drawn."""
+        world = Box2D.b2World(gravity=self.gravity, doSleep=False)
+        _CREATE_FIXTURE(_CREATE_BODY(world, self.ground_def), self.ground_fixture)
+        bodies = [_CREATE_BODY(world, d) for d in self.body_defs]
+        deque(map(_CREATE_FIXTURE, bodies, self.fixture_defs), maxlen=0)
+        if not self.joint_defs and self.children:
+            physics = self._physics
             weight = sum(body.mass for body in bodies) * float(physics["gravity_m_s2"])
-            for k in range(plan.n_joints):
-                child = int(plan.joint_child[k])
-                joint_defs.append(Box2D.b2RevoluteJointDef(
-                    bodyA=bodies[int(plan.joint_parent[k])], bodyB=bodies[child], anchor=tuple(plan.anchors[k]),
+            for parent, child in zip(self.parents, self.children):
+                self.joint_defs.append(Box2D.b2RevoluteJointDef(
+                    bodyA=bodies[parent], bodyB=bodies[child], anchor=tuple(self.plan.anchors[len(self.joint_defs)]),
                     collideConnected=False, enableLimit=True,
                     lowerAngle=-float(physics["joint_range_rad"]), upperAngle=float(physics["joint_range_rad"]),
                     enableMotor=True, motorSpeed=0.0,
-                    maxMotorTorque=float(physics["motor_torque"]) * weight * float(plan.lengths[child])))
+                    maxMotorTorque=float(physics["motor_torque"]) * weight * float(self.plan.lengths[child])))
         joints = []
-        for k, joint_def in enumerate(joint_defs):
+        for joint_def, parent, child in zip(self.joint_defs, self.parents, self.children):
             # Same local anchors and reference angle in every world: only the bodies change.
-            joint_def.bodyA, joint_def.bodyB = bodies[int(plan.joint_parent[k])], bodies[int(plan.joint_child[k])]
+            joint_def.bodyA, joint_def.bodyB = bodies[parent], bodies[child]
             joints.append(_CREATE_JOINT(world, joint_def))
-        builts.append(Built(world, bodies, joints))
-    return builts
+        return Built(world, bodies, joints)
 
 
 def creature_weight(plan: Plan, physics: Mapping[str, Any] | None = None) -> float:
@@ -465,10 +475,11 @@ class Evaluation:
     end_time: np.ndarray
     steps: np.ndarray
 
+    FIELDS = ("fitness", "distance", "pose_factor", "cause", "end_time", "steps")
+
     @staticmethod
     def concatenate(parts: list["Evaluation"]) -> "Evaluation":
-        return Evaluation(*(np.concatenate([getattr(p, f) for p in parts]) for f in
-                            ("fitness", "distance", "pose_factor", "cause", "end_time", "steps")))
+        return Evaluation(*(np.concatenate([getattr(p, f) for p in parts]) for f in Evaluation.FIELDS))
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:
@@ -485,6 +496,8 @@ def simulate(
     record_every: int = 0,
     motors: bool = True,
     command_log: list | None = None,
+    take: Callable[[], int | None] | None = None,
+    pool_size: int | None = None,
 ) -> tuple[Evaluation, dict[str, np.ndarray] | None]:
     """Simulate a batch of genomes (N, n_weights) on ``plan``, one Box2D world each, in lock-step.
 
@@ -494,21 +507,29 @@ def simulate(
     ``positions`` (F, N, B, 2) m and ``angles`` (F, N, B) rad of every bone's body. With
     ``stop_on_early_end=False`` ended individuals keep moving (for replays); their score is
     still the one at the moment they ended. ``motors=False`` gives the joints no torque
-    (a passive body), for tests. A ``command_log`` list receives, per control step, the step
-    number and the motor speeds written (rad/s, one row per individual still stepped), so
-    a benchmark can replay the same physics without the controller.
+    (a passive body), for tests. A ``command_log`` list receives, per step, the step number,
+    the indices of the individuals whose motors were written and the speeds written (rad/s,
+    one row each), so a benchmark can replay the same physics without the controller.
+
+    Pooling: by default every genome starts at step 0. With ``take`` (a callable giving the
+    index of the next genome to start, or None once there is none), at most ``pool_size``
+    individuals are simulated at a time, and whenever some end, genomes taken next start in
+    their places, so the batch stays full while there is work; only the genomes taken are
+    simulated (the others' rows have ``steps`` -1). An individual's result does not depend
+    on when it started or what it shared a batch with (each has its own world and its own
+    step count), so pooling changes no fitness.
 
     Per step, the whole batch's state is read from Box2D with one ``map`` per quantity
     (body angles, root positions), the networks run as one batched numpy product, the
     motor speeds are written with one ``map``, and every world still running is stepped.
-    Individuals that ended early are no longer stepped.
+    Individuals that ended are no longer stepped.
     """
     settings = full_settings(settings)
     physics, evolution = settings["physics"], settings["evolution"]
     seconds = float(evolution["seconds"] if seconds is None else seconds)
     layout = network_layout(plan, evolution)
-    w1, w2 = unpack_genomes(genomes, layout)
-    n = len(w1)
+    all_w1, all_w2 = unpack_genomes(genomes, layout)
+    n = len(all_w1)
     dt = 1.0 / float(physics["steps_per_second"])
     n_steps = int(round(seconds * float(physics["steps_per_second"])))
     vel_iter, pos_iter = int(physics["velocity_iterations"]), int(physics["position_iterations"])
@@ -516,6 +537,7 @@ def simulate(
     check_every = max(int(evolution["check_every"]), 1)
     clock = float(evolution["clock_hz"])
     max_speed = float(evolution["max_speed_m_s"])
+    max_speed2 = max_speed * max_speed
     max_turn = float(evolution["max_angular_speed_rad_s"]) * dt  # per step
     n_b, n_j, root = plan.n_bones, plan.n_joints, plan.root
     max_rise = float(evolution["max_rise_heights"]) * plan.height_m
@@ -524,16 +546,21 @@ def simulate(
     hysteresis = float(evolution["direction_hysteresis_rad"])
     decay = math.exp(-dt / 1.0)
     motor_speed = float(physics["motor_max_speed_rad_s"])
+    if take is None:
+        order = iter(range(n))
+        take = lambda: next(order, None)  # noqa: E731
+        pool_size = n
+    elif record_every > 0:
+        raise ValueError("recording needs every individual to start at step 0 (no take)")
+    pool_size = max(int(n if pool_size is None else pool_size), 1)
 
-    builts = build_worlds(plan, physics, n)
-    if not motors:
-        for built in builts:
-            for joint in built.joints:
-                joint.maxMotorTorque = 0.0
-    masses = np.array([b.mass for b in builts[0].bodies]) if n else np.zeros(n_b)
+    blueprint = Blueprint(plan, physics)
+    probe = blueprint.build()
+    masses = np.array([b.mass for b in probe.bodies])
     weight = float(masses.sum()) * float(physics["gravity_m_s2"])
     blob_tau = float(physics["motor_torque"]) * weight * float(plan.lengths[root]) if motors else 0.0
     blob_gain = float(physics["blob_gain"]) * weight * float(plan.lengths[root])
+    builts: list = [None] * n
 
     # Features from body angles: the joint angles (child - parent) and the root's angle, each
     # minus its value as drawn. Elementwise only (no BLAS product, whose rounding may depend
@@ -543,33 +570,29 @@ def simulate(
     feature_rest = plan.angles[child_of].copy()
     feature_rest[:n_j] -= plan.angles[parent_of]
     y0 = float(plan.centres[root, 1])
+    c_rise, c_vx, c_vy, c_turn = n_j + 1, n_j + 2, n_j + 3, n_j + 4
 
-    com0 = _centres_of_mass(builts, range(n), masses)
+    com0 = np.zeros((n, 2))
     cause = np.full(n, COMPLETED)
-    end_step = np.full(n, n_steps)
+    end_step = np.full(n, -1)
     end_com = np.zeros((n, 2))
     deviation_total = np.zeros((n, n_j + 1))
 
-    # State of the individuals still stepped (rows follow `ids`). The network's inputs are
-    # computed in place, in their columns of `inputs` (features, rise, vx, vy, root turn
-    # rate, clock, 1), and the per-step buffers are reused: the inner loop's cost is numpy's
-    # per-call overhead, so fewer calls and no allocations are what counts.
-    ids = np.arange(n)
-    scored = np.ones(n, dtype=bool)
+    # State of the individuals being stepped (rows follow `ids`; `age` is each one's step).
+    # The network's inputs are computed in place, in their columns of `inputs` (features,
+    # rise, vx, vy, root turn rate, clock, 1), and per-step buffers are reused: the inner
+    # loop's cost is numpy's per-call overhead, so fewer calls and no allocations count.
+    ids = np.zeros(0, dtype=int)
+    age = np.zeros(0, dtype=int)
+    scored = np.ones(0, dtype=bool)
     all_scored = True
-    prev_angles = np.repeat(plan.angles[None, :], n, 0)
-    prev_x = np.full(n, plan.centres[root, 0])
-    prev_y = np.full(n, plan.centres[root, 1])
-    direction = np.zeros((n, n_j))
-    extreme = np.zeros((n, n_j))
-    changes = np.zeros((n, n_j))
-    deviation = np.zeros((n, n_j + 1))
-    n_in = layout.n_inputs
-    inputs = np.ones((n, n_in + 1))
-    hidden = np.ones((n, layout.n_hidden + 1))
-    blob_out = np.zeros(n)
-    c_rise, c_vx, c_vy, c_turn = n_j + 1, n_j + 2, n_j + 3, n_j + 4
-    max_speed2 = max_speed * max_speed
+    prev_angles, prev_x, prev_y = np.zeros((0, n_b)), np.zeros(0), np.zeros(0)
+    direction, extreme, changes = np.zeros((0, n_j)), np.zeros((0, n_j)), np.zeros((0, n_j))
+    deviation = np.zeros((0, n_j + 1))
+    w1, w2 = all_w1[:0], all_w2[:0]
+    inputs = np.ones((0, layout.n_inputs + 1))
+    hidden = np.ones((0, layout.n_hidden + 1))
+    motor_out = np.zeros((0, layout.n_outputs))
 
     recording = None
     if record_every > 0:
@@ -577,42 +600,56 @@ def simulate(
         recording = {"time": np.arange(n_frames) * record_every * dt,
                      "positions": np.zeros((n_frames, n, n_b, 2)), "angles": np.zeros((n_frames, n, n_b))}
 
-    def flat_lists(members):
-        return ([builts[i].world for i in members], [b for i in members for b in builts[i].bodies],
-                [builts[i].bodies[root] for i in members], [j for i in members for j in builts[i].joints])
+    def record(k):
+        if recording is not None and k % record_every == 0:
+            vectors = [b for i in ids for b in builts[i].bodies]
+            recording["angles"][k // record_every, ids] = np.fromiter(
+                map(_BODY_ANGLE, vectors), float, len(vectors)).reshape(len(ids), n_b)
+            recording["positions"][k // record_every, ids] = _body_positions(builts, ids, n_b)
+
+    def flat_lists():
+        return ([builts[i].world for i in ids], [b for i in ids for b in builts[i].bodies],
+                [builts[i].bodies[root] for i in ids], [j for i in ids for j in builts[i].joints])
 
     def buffers(m):
-        return (np.empty((m, n_b)), np.empty((m, n_j + 1)), np.empty((m, n_j)), np.empty((m, n_j)),
+        return (np.empty((m, n_b)), np.empty((m, n_j + 1)), np.empty((m, n_j)), np.empty((m, n_j), dtype=bool),
                 np.empty((m, n_j), dtype=bool), np.empty((m, n_j), dtype=bool), np.empty((m, n_j), dtype=bool),
-                np.empty((m, n_j), dtype=bool), np.empty(m))
+                np.empty(m))
 
-    worlds, bodies, roots, joints = flat_lists(ids)
-    m = n
-    turn, absolute, shifted, tmp, pos, neg, down, up, speed2 = buffers(m)
-    for k in range(n_steps + 1):
+    def observe(bodies, roots, m, prev_angles, prev_x, prev_y, inputs, turn):
+        """Read the batch's state from Box2D and compute the network's inputs in place."""
         angles = np.fromiter(map(_BODY_ANGLE, bodies), float, m * n_b).reshape(m, n_b)
         positions = list(map(_BODY_POSITION, roots))
         root_x = np.fromiter(map(_VEC_X, positions), float, m)
         root_y = np.fromiter(map(_VEC_Y, positions), float, m)
-        if recording is not None and k % record_every == 0:
-            recording["angles"][k // record_every, ids] = angles
-            recording["positions"][k // record_every, ids] = _body_positions(builts, ids, n_b)
         features = inputs[:, :n_j + 1]  # joint angles, root turn (a view)
         np.take(angles, child_of, axis=1, out=features, mode="clip")
         if n_j:
             features[:, :n_j] -= angles[:, parent_of]
         features -= feature_rest
         np.subtract(angles, prev_angles, out=turn)
-        vx, vy, rise = inputs[:, c_vx], inputs[:, c_vy], inputs[:, c_rise]
+        vx = inputs[:, c_vx]
         np.subtract(root_x, prev_x, out=vx)
         vx /= dt
+        vy = inputs[:, c_vy]
         np.subtract(root_y, prev_y, out=vy)
         vy /= dt
         np.divide(turn[:, root], dt, out=inputs[:, c_turn])
-        np.subtract(root_y, y0, out=rise)
-        prev_angles, prev_x, prev_y = angles, root_x, root_y
+        np.subtract(root_y, y0, out=inputs[:, c_rise])
+        return angles, root_x, root_y
 
-        if k > 0:
+    worlds, bodies, roots, joints = flat_lists()
+    m = 0
+    turn, absolute, shifted, pos, neg, down, up, speed2 = buffers(m)
+    pending = n > 0
+    aligned = True  # every individual started at step 0 (so all ages equal k)
+    k = 0
+    while True:
+        if m:
+            angles, root_x, root_y = observe(bodies, roots, m, prev_angles, prev_x, prev_y, inputs, turn)
+            prev_angles, prev_x, prev_y = angles, root_x, root_y
+            record(k)
+            features = inputs[:, :n_j + 1]
             if n_j:
                 q = features[:, :n_j]
                 # Direction reversals with hysteresis: a joint has turned back once it has moved
@@ -645,69 +682,132 @@ def simulate(
             else:
                 deviation[:, 0] += np.abs(_wrap(features[:, 0])) * scored
 
+            vx, vy = inputs[:, c_vx], inputs[:, c_vy]
             np.multiply(vx, vx, out=speed2)
             speed2 += vy * vy
             np.abs(turn, out=turn)
             fast = (speed2 > max_speed2) | (turn.max(axis=1) > max_turn)
-            if k % check_every == 0:
-                fast |= _max_body_speed(builts, ids) > max_speed
+            if aligned:
+                if k % check_every == 0:
+                    fast |= _max_body_speed(builts, ids) > max_speed
+            else:
+                full = np.flatnonzero(age % check_every == 0)
+                if len(full):
+                    fast[full] |= _max_body_speed(builts, ids[full]) > max_speed
             flipped = np.abs(features[:, n_j]) > flip_limit
-            high = rise > max_rise
+            high = inputs[:, c_rise] > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
             bad = fast | flipped | high | jittery
             if not all_scored:
                 bad &= scored
+            done = age >= n_steps
             if bad.any():
                 rule = np.where(fast, SPEED, np.where(high, HEIGHT, np.where(jittery, JITTER, FLIP)))
                 rows = np.flatnonzero(bad)
                 who = ids[rows]
                 cause[who] = rule[rows]
-                end_step[who] = k
+                end_step[who] = age[rows]
                 end_com[who] = _centres_of_mass(builts, who, masses)
                 deviation_total[who] = deviation[rows]
                 scored[rows] = False
                 all_scored = False
-                if stop_on_early_end:
-                    keep = scored
-                    ids, scored = ids[keep], scored[keep]
-                    all_scored = True
-                    (prev_angles, prev_x, prev_y, direction, extreme, changes, deviation, w1, w2, inputs,
-                     hidden, blob_out) = (
-                        a[keep] for a in (prev_angles, prev_x, prev_y, direction, extreme, changes, deviation,
-                                          w1, w2, inputs, hidden, blob_out))
-                    worlds, bodies, roots, joints = flat_lists(ids)
-                    m = len(ids)
-                    if m == 0:
-                        break
-                    turn, absolute, shifted, tmp, pos, neg, down, up, speed2 = buffers(m)
-        if k == n_steps:
+            if done.any():
+                rows = np.flatnonzero(done & scored)
+                who = ids[rows]
+                end_step[who] = n_steps
+                end_com[who] = _centres_of_mass(builts, who, masses)
+                deviation_total[who] = deviation[rows]
+            leaving = done | ~scored if stop_on_early_end else done
+            if leaving.any():
+                keep = ~leaving
+                for i in ids[leaving]:
+                    builts[i] = None  # free the world
+                (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes, deviation, w1, w2,
+                 inputs, hidden, motor_out) = (
+                    a[keep] for a in (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes,
+                                      deviation, w1, w2, inputs, hidden, motor_out))
+                all_scored = bool(scored.all())
+                m = len(ids)
+                worlds, bodies, roots, joints = flat_lists()
+                turn, absolute, shifted, pos, neg, down, up, speed2 = buffers(m)
+
+        if pending and m < pool_size:
+            new = []
+            while m + len(new) < pool_size:
+                i = take()
+                if i is None:
+                    pending = False
+                    break
+                new.append(int(i))
+            if new:
+                aligned = aligned and k == 0
+                for i in new:
+                    builts[i] = blueprint.build()
+                    if not motors:
+                        for joint in builts[i].joints:
+                            joint.maxMotorTorque = 0.0
+                new = np.array(new, dtype=int)
+                com0[new] = _centres_of_mass(builts, new, masses)
+                c = len(new)
+                new_bodies = [b for i in new for b in builts[i].bodies]
+                new_roots = [builts[i].bodies[root] for i in new]
+                new_prev = np.repeat(plan.angles[None, :], c, 0)
+                new_inputs = np.ones((c, inputs.shape[1]))
+                new_angles, new_x, new_y = observe(new_bodies, new_roots, c, new_prev,
+                                                   np.full(c, plan.centres[root, 0]),
+                                                   np.full(c, plan.centres[root, 1]), new_inputs, np.empty((c, n_b)))
+                zeros = np.zeros((c, n_j))
+                ids, age, scored = np.concatenate([ids, new]), np.concatenate([age, np.zeros(c, int)]), \
+                    np.concatenate([scored, np.ones(c, bool)])
+                prev_angles = np.concatenate([prev_angles, new_angles])
+                prev_x, prev_y = np.concatenate([prev_x, new_x]), np.concatenate([prev_y, new_y])
+                direction, extreme, changes = (np.concatenate([a, zeros]) for a in (direction, extreme, changes))
+                deviation = np.concatenate([deviation, np.zeros((c, n_j + 1))])
+                w1, w2 = np.concatenate([w1, all_w1[new]]), np.concatenate([w2, all_w2[new]])
+                inputs = np.concatenate([inputs, new_inputs])
+                hidden = np.concatenate([hidden, np.ones((c, hidden.shape[1]))])
+                motor_out = np.concatenate([motor_out, np.zeros((c, motor_out.shape[1]))])
+                m = len(ids)
+                worlds, bodies, roots, joints = flat_lists()
+                turn, absolute, shifted, pos, neg, down, up, speed2 = buffers(m)
+                if k == 0:
+                    record(0)
+                if n_steps == 0:
+                    end_step[new] = 0
+                    end_com[new] = com0[new]
+                    ids = ids[:0]
+                    m = 0
+        if m == 0:
+            if pending:
+                continue
             break
 
-        if k % control_every == 0:
+        control = None if control_every == 1 else (age % control_every == 0)
+        if control is None or control.any():
             if clock > 0:
-                phase = 2.0 * math.pi * clock * k * dt
-                inputs[:, n_j + 5] = math.sin(phase)
-                inputs[:, n_j + 6] = math.cos(phase)
+                phases = [2.0 * math.pi * clock * int(a) * dt for a in age]
+                inputs[:, n_j + 5] = [math.sin(p) for p in phases]
+                inputs[:, n_j + 6] = [math.cos(p) for p in phases]
             np.tanh(np.matmul(inputs[:, None, :], w1)[:, 0], out=hidden[:, :-1])
             out = np.tanh(np.matmul(hidden[:, None, :], w2)[:, 0])
             out *= motor_speed
-            if command_log is not None:
-                command_log.append((k, out.copy()))
-            if n_j:
-                deque(map(_SET_SPEED, joints, out.ravel().tolist()), maxlen=0)
+            if control is None:
+                motor_out = out
             else:
-                blob_out = out[:, 0]
+                motor_out[control] = out[control]
+            if n_j:
+                deque(map(_SET_SPEED, joints, motor_out.ravel().tolist()), maxlen=0)
+            if command_log is not None:
+                command_log.append((k, ids.copy(), motor_out.copy()))
         if not n_j:
             actual = np.fromiter(map(_BODY_OMEGA, roots), float, m)
-            torque = np.clip(blob_gain * (blob_out - actual), -blob_tau, blob_tau)
+            torque = np.clip(blob_gain * (motor_out[:, 0] - actual), -blob_tau, blob_tau)
             deque(map(_BODY_TORQUE, roots, torque.tolist(), repeat(True, m)), maxlen=0)
         deque(map(_STEP, worlds, repeat(dt, m), repeat(vel_iter, m), repeat(pos_iter, m)), maxlen=0)
+        age += 1
+        k += 1
 
-    finished = cause == COMPLETED
-    if finished.any():
-        rows = np.flatnonzero(np.isin(ids, np.flatnonzero(finished)))
-        end_com[ids[rows]] = _centres_of_mass(builts, ids[rows], masses)
-        deviation_total[ids[rows]] = deviation[rows]
+    del probe
     distance = end_com[:, 0] - com0[:, 0]
     per_step = deviation_total / np.maximum(end_step, 1)[:, None]
     mean_dev = np.array([float(np.mean(row[:n_j])) if n_j else 0.0 for row in per_step]) + per_step[:, n_j]

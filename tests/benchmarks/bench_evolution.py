@@ -2,24 +2,36 @@
 
 Three ways, in one run, and prints the ratios:
 
-1. doodlewalk: ``evolve_controller.evolve`` (the population batched, split over --threads
+1. doodlewalk: ``evolve_controller.evolve`` (each generation batched, split over --threads
    processes);
 2. a plain loop: the same optimizer and settings, every individual simulated alone in its own
-   world, one after the other, on one core (same code with a batch of one, so it follows the
-   same evolution: results are identical, only the time differs);
-3. the floor: Box2D stepping alone for the same bodies, the same number of steps per individual
-   as the evolution simulated, split over the same processes: fresh worlds, motors holding
-   still, no controller, no reads.
+   world, one after the other, on one core (the same code with a batch of one, so it follows
+   the same evolution: results are identical, only the time differs);
+3. the floor: "Box2D's Step calls plus the unavoidable motor writes" for the same physics.
+   Every generation's genomes are simulated once more, untimed, to record the motor speeds
+   the controllers wrote at every step (``creature.simulate(..., command_log=...)``). The
+   floor then builds the same worlds (same bodies and joints, fresh, as the evolution does),
+   and for each step writes the recorded speeds to the motors of the individuals still
+   running and calls ``Step`` on their worlds, stopping each individual after exactly as many
+   steps as the evolution simulated it (runs that ended early stop being stepped in both), in
+   lock-step batches on the same number of processes, but with no controller, no reads of the
+   bodies, no fitness or early-end bookkeeping, no optimizer, and no waiting between
+   generations; each generation's individuals are divided between the processes knowing in
+   advance how long each will run (equal total steps per process), which the evolution
+   cannot know. Its physics is bit for bit the evolution's, so the ratio measures only
+   doodlewalk's own overhead.
 
 Targets on a 2-core machine: (1) <= 30 s, (2)/(1) >= 2.2, (1)/(3) <= 1.35. Not a test:
 run ``python tests/benchmarks/bench_evolution.py [--skeleton results/x/skeleton.json]``.
-``--plain-generations`` times fewer generations of the plain loop and scales up (it is slow).
+``--plain-generations`` times fewer generations of the plain loop and scales up by
+creature-steps (it is slow). Check the machine is quiet first (``uptime``).
 """
 
 from __future__ import annotations
 
 import argparse
 import multiprocessing
+import os
 import sys
 import time
 from collections import deque
@@ -31,21 +43,49 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
 
 import evolve_controller as ec  # noqa: E402
+import nevergrad  # noqa: E402,F401  (imported before timing: its import is no part of either loop)
 from doodlewalk import creature  # noqa: E402
 from doodlewalk.artifacts import read_skeleton  # noqa: E402
 
+_FLOOR: dict = {}
 
-def floor_share(args) -> float:
-    plan, physics, steps = args
+
+def record_share(plan, settings, genomes):
+    """Simulate one share untimed; return its steps per individual and (step, speeds) commands."""
+    log: list = []
+    evaluation, _ = creature.simulate(plan, genomes, settings, command_log=log)
+    return evaluation.steps.copy(), log
+
+
+def floor_process(index: int) -> float:
+    """Replay this process's shares of every generation: build worlds, write motors, Step."""
+    plan, physics, shares = _FLOOR["plan"], _FLOOR["physics"], _FLOOR["shares"][index]
     dt = 1.0 / physics["steps_per_second"]
     vi, pi = physics["velocity_iterations"], physics["position_iterations"]
     started = time.perf_counter()
-    worlds = [creature.build_world(plan, physics).world for _ in steps]
-    remaining = np.array(steps)
-    for k in range(int(remaining.max(initial=0))):
-        live = [w for w, s in zip(worlds, remaining) if s > k]
-        deque(map(creature._STEP, live, repeat(dt), repeat(vi), repeat(pi)), maxlen=0)
+    for steps, log in shares:
+        blueprint = creature.Blueprint(plan, physics)
+        builts = [blueprint.build() for _ in steps]
+        live = -1
+        for k, ids, speeds in log:
+            if len(ids) != live:  # the same individuals stop as in the evolution, at the same step
+                live = len(ids)
+                worlds = [builts[i].world for i in ids]
+                joints = [j for i in ids for j in builts[i].joints]
+            deque(map(creature._SET_SPEED, joints, speeds.ravel().tolist()), maxlen=0)
+            deque(map(creature._STEP, worlds, repeat(dt), repeat(vi), repeat(pi)), maxlen=0)
     return time.perf_counter() - started
+
+
+def balanced_split(steps: np.ndarray, parts: int) -> list[np.ndarray]:
+    """Indices split into ``parts`` groups of nearly equal total steps (longest first, greedy)."""
+    groups: list[list[int]] = [[] for _ in range(parts)]
+    load = np.zeros(parts)
+    for i in np.argsort(-steps, kind="stable"):
+        p = int(np.argmin(load))
+        groups[p].append(int(i))
+        load[p] += steps[i]
+    return [np.sort(np.array(g, dtype=int)) for g in groups]
 
 
 def main(argv):
@@ -56,7 +96,7 @@ def main(argv):
     parser.add_argument("--population", type=int, default=100)
     parser.add_argument("--seconds", type=float, default=15.0)
     parser.add_argument("--plain-generations", type=int, default=None,
-                        help="generations of the plain loop to time (scaled up to --generations)")
+                        help="generations of the plain loop to time (scaled up to the evolution's creature-steps)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--optimizer", default=creature.DEFAULT_EVOLUTION["optimizer"])
     args = parser.parse_args(argv)
@@ -65,27 +105,45 @@ def main(argv):
                                                      "seconds": args.seconds, "optimizer": args.optimizer}})
     plan = creature.plan_creature(skeleton, settings["physics"])
     print(f"{skeleton['drawing']}: {plan.n_bones} bones, {args.generations} x {args.population} x {args.seconds} s, "
-          f"optimizer {args.optimizer}, {args.threads} processes")
+          f"optimizer {args.optimizer}, {args.threads} processes; load average {os.getloadavg()[0]:.2f}")
 
-    # 1. doodlewalk, recording how many steps each individual was simulated for.
-    steps_per_generation = []
+    # 1. doodlewalk, keeping each generation's genomes and steps (cheap copies).
+    generations, steps_per_generation = [], []
     original = ec.PopulationEvaluator.__call__
 
-    def recording_call(self, genomes):
+    def keeping_call(self, genomes):
         result = original(self, genomes)
+        generations.append(np.array(genomes, dtype=float))
         steps_per_generation.append(result.steps.copy())
         return result
 
-    ec.PopulationEvaluator.__call__ = recording_call
+    ec.PopulationEvaluator.__call__ = keeping_call
     started = time.perf_counter()
     genome = ec.evolve(skeleton, settings, args.seed, args.threads)
     t_evolution = time.perf_counter() - started
     ec.PopulationEvaluator.__call__ = original
     steps = np.concatenate(steps_per_generation)
-    full = args.generations * args.population * round(args.seconds * 60)
-    print(f"doodlewalk evolution: {t_evolution:.1f} s; best {genome['best_fitness'].max():.3f} m; "
+    full = args.generations * args.population * round(args.seconds * settings["physics"]["steps_per_second"])
+    print(f"doodlewalk evolution: {t_evolution:.2f} s; best {genome['best_fitness'].max():.3f} m; "
           f"{steps.sum()} creature-steps of {full} ({steps.sum() / full:.0%}: the rest ended early); "
-          f"{t_evolution / steps.sum() * 1e6 * args.threads:.2f} us per creature-step per core")
+          f"{t_evolution / steps.sum() * 1e6 * args.threads:.2f} us per creature-step per core", flush=True)
+
+    # 3. the floor (before the plain loop, so both timed parts run close together).
+    shares: list[list] = [[] for _ in range(args.threads)]
+    for g, genomes in enumerate(generations):
+        for p, members in enumerate(balanced_split(steps_per_generation[g], args.threads)):
+            if len(members):
+                recorded, log = record_share(plan, settings, genomes[members])
+                assert np.array_equal(recorded, steps_per_generation[g][members]), "not deterministic"
+                shares[p].append((recorded, log))
+    _FLOOR.update(plan=plan, physics=settings["physics"], shares=shares)
+    started = time.perf_counter()
+    with multiprocessing.get_context("fork").Pool(args.threads) as pool:
+        per_process = pool.map(floor_process, range(args.threads))
+    t_floor = time.perf_counter() - started
+    _FLOOR.clear()
+    print(f"floor (build worlds + motor writes + Step, same creature-steps): {t_floor:.2f} s "
+          f"(processes {', '.join(f'{t:.2f}' for t in per_process)} s)", flush=True)
 
     # 2. plain loop: one world at a time, one core.
     plain_generations = args.plain_generations or args.generations
@@ -98,21 +156,15 @@ def main(argv):
         results = [creature.evaluate(plan, genomes[i:i + 1], settings) for i in range(len(genomes))]
         optimizer.tell(genomes, np.array([r.fitness[0] for r in results]))
         plain_steps += sum(int(r.steps[0]) for r in results)
-    t_plain = (time.perf_counter() - started) * steps.sum() / max(plain_steps, 1)
-    print(f"plain loop: {t_plain:.1f} s" + (f" (scaled from {plain_generations} generations)"
-                                            if plain_generations != args.generations else ""))
+    scale = steps.sum() / max(plain_steps, 1) if plain_generations != args.generations else 1.0
+    t_plain = (time.perf_counter() - started) * scale
+    print(f"plain loop: {t_plain:.2f} s" + (f" (scaled from {plain_generations} generations by creature-steps)"
+                                             if plain_generations != args.generations else ""))
 
-    # 3. the floor: Box2D stepping alone, same bodies and step counts, same processes.
-    shares = [s.tolist() for s in np.array_split(steps, args.threads)]
-    started = time.perf_counter()
-    with multiprocessing.get_context("fork").Pool(args.threads) as pool:
-        pool.map(floor_share, [(plan, settings["physics"], s) for s in shares])
-    t_floor = time.perf_counter() - started
-    print(f"floor (Box2D stepping alone): {t_floor:.1f} s")
-
-    print(f"evolution {t_evolution:.1f} s (target <= 30 s, paper 64 s)")
+    print(f"evolution {t_evolution:.2f} s (target <= 30 s, paper 64 s)")
     print(f"plain / evolution = {t_plain / t_evolution:.2f} (target >= 2.2)")
     print(f"evolution / floor = {t_evolution / t_floor:.2f} (target <= 1.35)")
+    print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":
