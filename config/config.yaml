@@ -105,12 +105,14 @@ physics:
   min_part_m: 0.02
   # Parts of one creature do not collide (drawn limbs overlap at joints).
   self_collision: false
-  # Revolute joints: angle span of +-1 rad around the drawn pose, a motor whose
+  # Revolute joints: angle span of +-0.5 rad around the drawn pose, a motor whose
   # maximum torque is motor_torque x weight x bone length (proportional to the
-  # bone's length, as in the paper), and a maximum speed.
-  joint_range_rad: 1.0
-  motor_max_speed_rad_s: 6.0
-  motor_torque: 2.0
+  # bone's length, as in the paper), and a maximum speed. Slow motors and a
+  # modest span make drawings walk and crawl rather than flail (measured on the
+  # corpus by tests/benchmarks/bench_motion_quality.py).
+  joint_range_rad: 0.5
+  motor_max_speed_rad_s: 2.0
+  motor_torque: 1.0
   # A one-bone blob rolls on a virtual motor of this gain.
   blob_gain: 5.0
 

@@ -303,17 +303,17 @@ properties:
         exclusiveMinimum: 0
         maximum: 3.2
         description: Joint limit each way from the drawn angle, in radians (the joint's angle span is twice this).
-        default: 1.0
+        default: 0.5
       motor_max_speed_rad_s:
         type: number
         exclusiveMinimum: 0
         description: Motor speed at full controller output, in rad/s.
-        default: 6.0
+        default: 2.0
       motor_torque:
         type: number
         exclusiveMinimum: 0
         description: Maximum motor torque as this times the creature's weight (N) times the child bone's length (m), so it is proportional to bone length.
-        default: 2.0
+        default: 1.0
       blob_gain:
         type: number
         exclusiveMinimum: 0
