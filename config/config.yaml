@@ -27,12 +27,13 @@ extraction:
   # Closing radius joining strokes broken by crayon grain (fraction of the
   # working copy's longer side).
   stroke_close_fraction: 0.003
-  # Outline gaps up to this size (fraction of the character's size) are
-  # bridged from the stroke's end, so the inside of a not-quite-closed outline
-  # belongs to the character.
+  # Outline gaps up to this size (fraction of the character's size) still
+  # enclose their inside, so a not-quite-closed outline is filled, while the
+  # space between two legs stays outside ...
   gap_fraction: 0.06
-  # Passages narrower than twice this do not let the outside in when filling.
-  leak_fraction: 0.008
+  # ... and two stroke ends pointing at each other are joined across gaps up
+  # to this (a circle not quite closed).
+  end_gap_fraction: 0.15
   # Grow the silhouette by this many pixels so a stroke's soft edge stays in.
   edge_margin_px: 2
   # Ink along the photo's border (a table, the paper's edge, a shadow's rim)

@@ -18,7 +18,7 @@ makes it work on real phone photos:
 5. Close small gaps in strokes, then fill what the outline encloses, tolerating
    gaps up to ``gap_fraction`` of the character's size: the paper inside a
    body's outline belongs to the character even when the outline is not quite
-   closed.
+   closed, while the space between two legs stays outside (fill_enclosed).
 6. Group pieces that lie close together (a head drawn apart from its neck),
    drop specks, score the groups (filled area, less for shapes that run along
    the photo's border such as a paper edge or a shadow) and keep the best as
@@ -64,11 +64,17 @@ class ExtractionSettings:
         fraction of the strongest ink nearby (a stroke's edge, as at half maximum).
     stroke_close_fraction: radius of the closing that joins broken strokes, as a
         fraction of the working copy's longer side.
-    gap_fraction: widest gap between a stroke's end and another stroke that is
-        bridged (the outline counts as closed), as a fraction of the
-        character's larger bounding-box side.
-    leak_fraction: passages narrower than twice this (fraction of the
-        character's size) do not let the outside in when filling the outline.
+    gap_fraction: widest gap in an outline that still encloses its inside, as
+        a fraction of the character's larger bounding-box side (the inside
+        must be wider than the gap).
+    end_gap_fraction: widest gap between two stroke ends that point at each
+        other (a circle not quite closed) that is bridged, as a fraction of the
+        character's larger side.
+    edge_margin_px: the silhouette is grown by this many full-resolution
+        pixels, so a stroke's soft edge stays in the sprite.
+    border_band_fraction: ink lying mostly within this fraction of the shorter
+        image side from the border, and running along it, is the photo's
+        surroundings (table, paper edge, shadow rim), not drawing.
     join_fraction: pieces closer than this (fraction of the character's size)
         belong to one character.
     speck_fraction: pieces smaller than this fraction of the largest piece's
@@ -95,7 +101,7 @@ class ExtractionSettings:
     stroke_edge_ratio: float = 0.35
     stroke_close_fraction: float = 0.003
     gap_fraction: float = 0.06
-    leak_fraction: float = 0.008
+    end_gap_fraction: float = 0.15
     edge_margin_px: int = 2
     border_band_fraction: float = 0.08
     join_fraction: float = 0.03
@@ -245,59 +251,121 @@ def stroke_ends(ink: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return skeleton, ends
 
 
-def bridge_gaps(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np.ndarray:
-    """Close gaps in outlines by joining each stroke end to the nearest other stroke within ``max_gap_px``.
+def end_directions(skeleton: np.ndarray, ends: np.ndarray, reach: int) -> np.ndarray:
+    """Unit vectors (row, column) pointing out of each stroke end, along its stroke.
 
-    "Other" means not connected to the end's own stroke inside the square of
-    side ``2 * max_gap_px + 1`` around it, so a stroke is never bridged to
-    itself and a concavity between two continuous strokes (the space between
-    two legs) stays open. Ends on the photo's border, and ends of skeleton
-    pieces shorter than the gap (crayon grain), are not bridged. Returns the
-    ink with the bridges drawn ``line_px`` thick.
+    The direction runs from the centroid of the end's own skeleton pixels
+    within ``reach`` pixels to the end itself.
+    """
+    rows, cols = skeleton.shape
+    directions = np.zeros((len(ends), 2))
+    for i, (r, c) in enumerate(ends):
+        y0, y1, x0, x1 = max(0, r - reach), min(rows, r + reach + 1), max(0, c - reach), min(cols, c + reach + 1)
+        _, local = cv2.connectedComponents(skeleton[y0:y1, x0:x1].astype(np.uint8), connectivity=8)
+        ys, xs = np.nonzero(local == local[r - y0, c - x0])
+        vector = np.array([r - (ys.mean() + y0), c - (xs.mean() + x0)])
+        norm = float(np.hypot(*vector))
+        directions[i] = vector / norm if norm > 0 else 0.0
+    return directions
+
+
+def bridge_facing_ends(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np.ndarray:
+    """Join pairs of stroke ends that continue into each other across a gap up to ``max_gap_px``.
+
+    The two ends of a circle a child did not quite close point at each other
+    (each within 45 degrees of the line joining them) and are not connected
+    near the gap; both are joined by a line ``line_px`` thick. Each end is
+    joined at most once, nearest pairs first. Ends on the photo's border and
+    ends of skeleton pieces shorter than the gap (crayon grain) are left alone.
     """
     if max_gap_px < 2:
         return ink
     skeleton, ends = stroke_ends(ink)
-    if len(ends) == 0:
-        return ink
     rows, cols = ink.shape
-    count, pieces, stats, _ = cv2.connectedComponentsWithStats(skeleton.astype(np.uint8), connectivity=8)
-    long_piece = stats[:, cv2.CC_STAT_AREA] >= max_gap_px
+    if len(ends) < 2:
+        return ink
+    _, pieces, stats, _ = cv2.connectedComponentsWithStats(skeleton.astype(np.uint8), connectivity=8)
+    usable = (np.minimum.reduce([ends[:, 0], ends[:, 1], rows - 1 - ends[:, 0], cols - 1 - ends[:, 1]]) >= 3) & (
+        stats[pieces[ends[:, 0], ends[:, 1]], cv2.CC_STAT_AREA] >= max_gap_px
+    )
+    ends = ends[usable]
+    if len(ends) < 2:
+        return ink
+    directions = end_directions(skeleton, ends, max(4, max_gap_px // 2))
+    offsets = (ends[None, :, :] - ends[:, None, :]).astype(float)
+    distance = np.hypot(offsets[..., 0], offsets[..., 1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = offsets / distance[..., None]
+    aligned = np.cos(np.radians(45.0))
+    ok = (
+        (distance > 0)
+        & (distance <= max_gap_px)
+        & (np.einsum("ik,ijk->ij", directions, unit) >= aligned)
+        & (-np.einsum("jk,ijk->ij", directions, unit) >= aligned)
+    )
     bridged = ink.astype(np.uint8).copy()
-    g = max_gap_px
-    for r, c in ends:
-        if min(r, c, rows - 1 - r, cols - 1 - c) < 3 or not long_piece[pieces[r, c]]:
-            continue  # a stroke cut by the photo's edge, or grain, is not a gap in an outline
-        y0, y1, x0, x1 = max(0, r - g), min(rows, r + g + 1), max(0, c - g), min(cols, c + g + 1)
-        window = skeleton[y0:y1, x0:x1].astype(np.uint8)
-        _, local = cv2.connectedComponents(window, connectivity=8)
-        own = local == local[r - y0, c - x0]
-        ys, xs = np.nonzero(window.astype(bool) & ~own)
-        if len(ys) == 0:
+    joined: set[int] = set()
+    for i, j in sorted(zip(*np.nonzero(np.triu(ok))), key=lambda ij: distance[ij]):
+        if i in joined or j in joined:
             continue
-        d2 = (ys + y0 - r) ** 2 + (xs + x0 - c) ** 2
-        best = int(np.argmin(d2))
-        if d2[best] <= g * g:
-            cv2.line(bridged, (int(c), int(r)), (int(xs[best] + x0), int(ys[best] + y0)), 1, thickness=line_px)
+        (r0, c0), (r1, c1) = ends[i], ends[j]
+        y0, y1 = max(0, min(r0, r1) - 2), min(rows, max(r0, r1) + 3)
+        x0, x1 = max(0, min(c0, c1) - 2), min(cols, max(c0, c1) + 3)
+        _, local = cv2.connectedComponents(skeleton[y0:y1, x0:x1].astype(np.uint8), connectivity=8)
+        if local[r0 - y0, c0 - x0] == local[r1 - y0, c1 - x0]:
+            continue  # one stroke bending back on itself, not a gap
+        cv2.line(bridged, (int(c0), int(r0)), (int(c1), int(r1)), 1, thickness=line_px)
+        joined.update((int(i), int(j)))
     return bridged.astype(bool)
 
 
-def fill_enclosed(ink: np.ndarray, gap_px: int) -> np.ndarray:
-    """Ink plus everything it encloses, counting gaps up to ``2 * gap_px`` wide as closed.
+def fill_holes(solid: np.ndarray) -> np.ndarray:
+    """A boolean mask with every region not connected to the image border filled."""
+    padded = cv2.copyMakeBorder((~solid).astype(np.uint8), 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=1)
+    _, labels = cv2.connectedComponents(padded, connectivity=4)
+    return (labels != labels[0, 0])[1:-1, 1:-1]
 
-    The outside is the paper connected to the photo's border through passages
-    wider than the gap: the border-connected part of the paper opened by a disk
-    of radius ``gap_px``. Everything else is the silhouette. A concavity
-    narrower than the gap (between two legs drawn touching) is filled too.
+
+def enclosed_insides(ink: np.ndarray, gap_px: int) -> np.ndarray:
+    """The insides that strokes enclose when every gap up to ``2 * gap_px`` is closed.
+
+    The strokes are fattened by ``gap_px`` (a disk), which closes such gaps;
+    the regions the fattened strokes enclose are insides shrunk by ``gap_px``.
+    One is kept only when it is still at least ``gap_px`` wide (its inscribed
+    radius): a gap may be at most about as wide as the inside's radius, so the
+    narrow space between two legs whose feet nearly touch is not taken for a
+    body. Kept insides grow back by ``gap_px`` to the strokes.
     """
-    paper = (~ink).astype(np.uint8)
-    pad = gap_px + 2
-    paper = cv2.copyMakeBorder(paper, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=1)
-    if gap_px >= 1:
-        paper = cv2.morphologyEx(paper, cv2.MORPH_OPEN, disk(gap_px))
-    count, labels = cv2.connectedComponents(paper, connectivity=4)
-    outside = labels == labels[0, 0]
-    return ~outside[pad:-pad, pad:-pad]
+    fat = cv2.dilate(ink.astype(np.uint8), disk(gap_px)).astype(bool)
+    insides = fill_holes(fat) & ~fat
+    count, labels = cv2.connectedComponents(insides.astype(np.uint8), connectivity=4)
+    if count <= 1:
+        return np.zeros_like(ink, dtype=bool)
+    radius = cv2.distanceTransform(insides.astype(np.uint8), cv2.DIST_L2, 3)
+    widest = np.zeros(count, np.float32)
+    np.maximum.at(widest, labels.ravel(), radius.ravel())
+    keep = widest >= gap_px
+    keep[0] = False
+    kept = keep[labels].astype(np.uint8)
+    return cv2.dilate(kept, disk(gap_px + 1)).astype(bool) & fat
+
+
+def fill_enclosed(ink: np.ndarray, gap_px: int) -> np.ndarray:
+    """Ink plus the paper its outlines enclose, tolerating gaps up to ``2 * gap_px`` wide.
+
+    Gaps are closed at growing scales (1, 2, 3, 4, 6, 9, ... pixels up to ``gap_px``,
+    see :func:`enclosed_insides`), so a small head with a small gap and a big
+    body with a big gap are both filled, each judged against its own size.
+    The space between two legs stays outside unless the legs truly enclose it.
+    """
+    pad = 2 * gap_px + 2
+    padded = cv2.copyMakeBorder(ink.astype(np.uint8), pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0) > 0
+    solid = padded.copy()
+    scale = 1.0
+    while round(scale) <= gap_px:
+        solid |= enclosed_insides(padded, round(scale))
+        scale = max(scale * 1.5, round(scale) + 1)
+    return fill_holes(solid)[pad:-pad, pad:-pad]
 
 
 def border_contact(component: np.ndarray) -> float:
@@ -382,22 +450,28 @@ def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | No
 def border_bands(ink: np.ndarray, band_fraction: float) -> np.ndarray:
     """Ink pieces that are the photo's surroundings, not drawing: a table, the paper's edge, a shadow's rim.
 
-    Such a piece lies at least 80 % within ``band_fraction`` of the image's
-    shorter side from the border and runs along at least a quarter of a side.
-    A drawing that touches the border somewhere is not one: most of it lies
-    further in.
+    Such a piece either runs along the photo's border for at least a fifth of
+    one side (a table seen around the paper touches the border all along), or
+    lies at least 80 % within ``band_fraction`` of the image's shorter side
+    from the border and runs along at least a quarter of a side (the paper's
+    edge). A drawing that touches the border somewhere is neither: it touches
+    it briefly and most of it lies further in.
     """
     rows, cols = ink.shape
     band = max(2, round(band_fraction * min(rows, cols)))
     count, pieces, stats, _ = cv2.connectedComponentsWithStats(ink.astype(np.uint8), connectivity=8)
     if count <= 1:
         return np.zeros_like(ink, dtype=bool)
-    inner = np.zeros((rows, cols), np.uint8)
-    inner[band:-band, band:-band] = 1
-    inside_counts = np.bincount(pieces[inner.astype(bool)], minlength=count)
+    inner = np.zeros((rows, cols), bool)
+    inner[band:-band, band:-band] = True
+    inside_counts = np.bincount(pieces[inner], minlength=count)
     areas = stats[:, cv2.CC_STAT_AREA]
     long_run = (stats[:, cv2.CC_STAT_WIDTH] >= cols / 4) | (stats[:, cv2.CC_STAT_HEIGHT] >= rows / 4)
-    surroundings = (inside_counts <= 0.2 * areas) & long_run
+    along_border = np.zeros(count, dtype=bool)
+    for side, length in ((pieces[:2].max(axis=0), cols), (pieces[-2:].max(axis=0), cols),
+                         (pieces[:, :2].max(axis=1), rows), (pieces[:, -2:].max(axis=1), rows)):
+        along_border |= np.bincount(side, minlength=count) >= length / 5
+    surroundings = ((inside_counts <= 0.2 * areas) & long_run) | along_border
     surroundings[0] = False
     return surroundings[pieces]
 
@@ -469,8 +543,8 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
             raise RefusedDrawing("no drawing found: the page looks blank")
         x0, y0, x1, y1 = rough_candidates[0].bbox
         size = max(x1 - x0, y1 - y0)
-        ink = bridge_gaps(ink, round(settings.gap_fraction * size))
-        silhouette = fill_enclosed(ink, max(1, round(settings.leak_fraction * size)))
+        ink = bridge_facing_ends(ink, round(settings.end_gap_fraction * size))
+        silhouette = fill_enclosed(ink, max(1, round(settings.gap_fraction * size / 2)))
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
     first = group_pieces(silhouette, 1, settings.speck_fraction)

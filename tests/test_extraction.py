@@ -155,3 +155,29 @@ def test_exif_rotated_phone_photo_gives_an_upright_mask(shared_drawings):
     result = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS, with_sprite=False)
     assert result["mask"].shape == (4032, 3024)
     assert result["record"]["exif_orientation"] == 6
+
+
+def test_a_table_around_the_paper_is_not_the_character(tmp_path):
+    """Regression: a dark table framing the page made the whole page one enclosed 'character'."""
+    rng = np.random.default_rng(9)
+    page = paper(seed=9)
+    truth = draw_outline_person(page, (30, 30, 160))
+    wood = np.clip(rng.normal(90, 25, (600, 800, 3)) * np.array([1.0, 0.7, 0.45]), 0, 255).astype(np.uint8)
+    table = np.zeros((600, 800), bool)
+    table[:, :40] = table[:, -50:] = table[:30, :] = table[-35:, :] = True
+    page[table] = wood[table]
+    mask = ed.extract(save_jpeg(tmp_path, "table.jpg", page), SETTINGS)["mask"]
+    assert iou(mask, truth) > 0.9
+
+
+def test_a_circle_left_open_with_a_face_inside_is_filled(tmp_path):
+    """Regression: a wide gap at the top of a round body with eyes inside left it hollow."""
+    page = paper(seed=10)
+    canvas = np.zeros(page.shape[:2], np.uint8)
+    cv2.ellipse(canvas, (400, 300), (150, 150), -90, 7, 353, 1, 6)  # a gap of 14 degrees (37 px) at the top
+    cv2.circle(canvas, (350, 270), 12, 1, -1)
+    cv2.circle(canvas, (450, 270), 12, 1, -1)
+    cv2.ellipse(canvas, (400, 330), (50, 25), 0, 20, 160, 1, 5)
+    page[canvas > 0] = (200, 30, 150)
+    mask = ed.extract(save_jpeg(tmp_path, "open.jpg", page), SETTINGS)["mask"]
+    assert mask[300, 400] and mask[200, 400], "the inside of the open circle belongs to the character"

@@ -78,17 +78,19 @@ properties:
       gap_fraction:
         type: number
         minimum: 0
-        maximum: 0.3
+        maximum: 0.5
         description: >
-          Widest gap between a stroke's end and another stroke that is bridged, so
-          the outline counts as closed, as a fraction of the character's larger side.
+          Widest gap in an outline that still encloses its inside (the paper inside a
+          body's outline belongs to the character even when the outline is not quite
+          closed), as a fraction of the character's larger side; the inside must be
+          at least as wide as the gap. Gaps are closed at growing scales up to this.
         default: 0.06
-      leak_fraction:
+      end_gap_fraction:
         type: number
         minimum: 0
-        maximum: 0.1
-        description: Passages narrower than twice this (fraction of the character's size) do not let the outside in when the outline is filled.
-        default: 0.008
+        maximum: 0.5
+        description: Widest gap between two stroke ends that point at each other (a circle not quite closed) that is bridged, as a fraction of the character's larger side.
+        default: 0.15
       edge_margin_px:
         type: integer
         minimum: 0
