@@ -578,10 +578,10 @@ def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], mar
 
 def check_character_size(mask: np.ndarray, settings: ExtractionSettings) -> tuple[int, int, int, int]:
     """The character's bounding box (x0, y0, x1, y1) in full pixels; RefusedDrawing when too small."""
-    ys, xs = np.nonzero(mask)
-    if len(xs) == 0:
+    x, y, w, h = cv2.boundingRect(mask.astype(np.uint8))
+    if w == 0 or h == 0:
         raise RefusedDrawing("no drawing found: the page looks blank")
-    x0, y0, x1, y1 = int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1
+    x0, y0, x1, y1 = x, y, x + w, y + h
     size = max(x1 - x0, y1 - y0)
     needed = max(settings.min_character_px, round(settings.min_character_fraction * max(mask.shape)))
     if size < needed:
@@ -599,11 +599,23 @@ def sprite_box(bbox: tuple[int, int, int, int], shape: tuple[int, int], margin_f
     return max(0, x0 - margin), max(0, y0 - margin), min(cols, x1 + margin), min(rows, y1 + margin)
 
 
-def make_sprite(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
-    """An RGBA sprite (uint8, RGB order) cropped to ``box``, alpha 255 on the character and 0 elsewhere."""
+def make_sprite(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], rim_px: int = 4) -> np.ndarray:
+    """An RGBA sprite (uint8, RGB order) cropped to ``box``, alpha 255 on the character and 0 elsewhere.
+
+    Transparent pixels within ``rim_px`` of the character keep the photo's
+    colour (a texture filter blends them into the edge); further out they take
+    the rim's mean colour, so no dark or paper-coloured halo appears when the
+    texture is minified, and the PNG is smaller and faster to write.
+    """
     x0, y0, x1, y1 = box
-    alpha = np.where(mask[y0:y1, x0:x1], 255, 0).astype(np.uint8)
-    return np.dstack([rgb[y0:y1, x0:x1], alpha])
+    inside = mask[y0:y1, x0:x1]
+    colour = rgb[y0:y1, x0:x1].copy()
+    rim = cv2.dilate(inside.astype(np.uint8), disk(rim_px)).astype(bool)
+    edge = rim & ~inside
+    if edge.any():
+        colour[~rim] = np.round(colour[edge].mean(axis=0)).astype(np.uint8)
+    alpha = np.where(inside, 255, 0).astype(np.uint8)
+    return np.dstack([colour, alpha])
 
 
 def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: bool = True) -> dict:
@@ -723,7 +735,7 @@ def write_outputs(result: dict, mask_path, sprite_path) -> None:
     """Write mask.png and sprite.png atomically."""
     artifacts.write_mask(mask_path, result["mask"])
     sprite = result["sprite"]
-    artifacts.write_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA))
+    artifacts.write_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA), level=1)
 
 
 def find_character(photo_path, record_path, settings: ExtractionSettings) -> dict:

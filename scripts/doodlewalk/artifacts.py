@@ -73,25 +73,29 @@ def read_json(path: str | os.PathLike) -> Any:
         raise ArtifactError(f"{path}: not a readable JSON file ({error})") from error
 
 
-def encode_png(image: np.ndarray) -> bytes:
+def encode_png(image: np.ndarray, level: int = 6) -> bytes:
     """PNG bytes of an 8-bit gray, BGR or BGRA image (OpenCV channel order).
 
-    The compression level is fixed so that the same pixels give the same bytes.
+    ``level`` is zlib's compression level (1 fast ... 9 small); it is fixed by
+    the caller, so the same pixels give the same bytes.
     """
-    ok, buffer = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, 6])
+    ok, buffer = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, level])
     if not ok:
         raise ArtifactError("could not encode PNG")
     return buffer.tobytes()
 
 
-def write_png(path: str | os.PathLike, image: np.ndarray) -> None:
-    """Write an 8-bit image (gray, BGR or BGRA) as PNG atomically."""
-    write_bytes(path, encode_png(image))
+def write_png(path: str | os.PathLike, image: np.ndarray, level: int = 6) -> None:
+    """Write an 8-bit image (gray, BGR or BGRA) as PNG atomically, at zlib ``level``."""
+    write_bytes(path, encode_png(image, level))
 
 
 def write_mask(path: str | os.PathLike, mask: np.ndarray) -> None:
-    """Write a boolean mask as an 8-bit PNG with values 0 and 255."""
-    write_png(path, np.where(mask, 255, 0).astype(np.uint8))
+    """Write a boolean mask as an 8-bit PNG with values 0 and 255.
+
+    Fast compression: two-valued masks compress well at any level.
+    """
+    write_png(path, np.where(mask, 255, 0).astype(np.uint8), level=1)
 
 
 def read_mask(path: str | os.PathLike) -> np.ndarray:
