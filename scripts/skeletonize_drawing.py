@@ -9,8 +9,14 @@ becomes a bone. Made robust here:
    side is ``working_size`` px: a Gaussian pyramid (``cv2.pyrDown``: a 5x5
    Gaussian blur before each halving, against aliasing), an area-averaging
    resize to the exact size, a Gaussian blur of ``blur_sigma`` working px to
-   round off the outline's jaggies, and a re-threshold at 0.5. Only the
-   largest connected part is kept (the skeleton must be one tree).
+   round off the outline's jaggies, and a re-threshold at 0.5. The skeleton
+   must be one tree covering the whole silhouette: parts of the mask less than
+   ``BRIDGE_GAP`` apart (a pencil neck the extraction broke off by two pixels)
+   are first bridged at full resolution, farther parts dropped; and where the
+   blur or the downsampling erased a thin connection (a 3 px neck beside a
+   round head), the working parts are joined again along the cheapest path
+   through the pixels the silhouette covers. A thin connection in the mask
+   stays a connection in the skeleton.
 2. **Thinning and the pixel graph.** ``skimage.morphology.skeletonize``. A
    skeleton pixel's neighbours are its 8 neighbours, except that a diagonal
    neighbour also reachable through a shared 4-neighbour is not counted (so a
@@ -181,13 +187,120 @@ class Frame:
 
 
 THIN_COVERAGE = 0.3  # area coverage above which a working pixel of a thin stroke is kept
+REACH_COVERAGE = 0.02  # area coverage above which a working pixel holds some of the silhouette
+# A part of the mask at most this far from the rest (fraction of the mask's longer side) is
+# bridged to it: the extraction stage can break a faint pencil neck or leg off by a few
+# pixels, and it put the part into this character's mask. Farther parts (a stray mark that
+# came along) are dropped. A module constant, not a setting: nobody should need to tune it.
+BRIDGE_GAP = 0.02
+
+
+def join_parts(mask: np.ndarray, max_gap: float) -> tuple[np.ndarray, int, int]:
+    """The mask as one 8-connected silhouette: near parts bridged, far parts dropped.
+
+    Starting from the largest part, every part whose gap to the parts kept so
+    far is at most ``max_gap`` x the mask's longer bounding-box side
+    (full-resolution px) is joined to them by a straight bridge between the
+    two nearest pixels, as thick as the thinner of the strokes it joins (twice
+    the largest distance-transform value within a few px of each end, at
+    least 2 px), until no part is near enough; the other parts are dropped.
+    Returns ``(silhouette, parts bridged, parts dropped)``; a mask that is
+    one part already is returned as it is.
+    """
+    from scipy import ndimage
+
+    mask = np.asarray(mask, dtype=bool)
+    # (connectedComponentsWithStats is many times slower on a big photo: count parts first)
+    n, _ = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    if n <= 2:
+        return mask, 0, 0
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    out = mask.copy()
+    main = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    kept = labels == main
+    rest = set(range(1, n)) - {main}
+    ys, xs = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+    gap_px = max_gap * max(ys[-1] - ys[0] + 1, xs[-1] - xs[0] + 1)
+    r = int(np.ceil(gap_px)) + 2
+    h, w = mask.shape
+    bridged = 0
+    changed = True
+    while changed and rest:
+        changed = False
+        found = []
+        for k in sorted(rest):
+            x, y, bw, bh = stats[k, :4]
+            x0, y0, x1, y1 = max(0, x - r), max(0, y - r), min(w, x + bw + r), min(h, y + bh + r)
+            near = kept[y0:y1, x0:x1]
+            if not near.any():
+                continue
+            d, (iy, ix) = ndimage.distance_transform_edt(~near, return_indices=True)
+            part = labels[y0:y1, x0:x1] == k
+            py, px = np.nonzero(part)
+            m = int(np.argmin(d[py, px]))
+            if d[py[m], px[m]] > gap_px:
+                continue
+            a = (int(px[m] + x0), int(py[m] + y0))
+            b = (int(ix[py[m], px[m]] + x0), int(iy[py[m], px[m]] + y0))
+            found.append((float(d[py[m], px[m]]), k, a, b))
+        for gap, k, a, b in sorted(found):
+            widths = []
+            for (cx, cy), region in ((a, labels == k), (b, kept)):
+                rr = int(np.ceil(gap)) + 4
+                ya, yb, xa, xb = max(0, cy - rr), min(h, cy + rr + 1), max(0, cx - rr), min(w, cx + rr + 1)
+                win = region[ya:yb, xa:xb].astype(np.uint8)
+                widths.append(2.0 * float(cv2.distanceTransform(win, cv2.DIST_L2, 3).max()))
+            thickness = max(2, int(round(min(widths))))
+            line = np.zeros((h, w), np.uint8)
+            cv2.line(line, a, b, 1, thickness)
+            out |= line > 0
+            kept |= (labels == k) | (line > 0)
+            rest.discard(k)
+            bridged += 1
+            changed = True
+    if rest:
+        out &= kept
+    return out, bridged, len(rest)
+
+
+def _reconnect(work: np.ndarray, area: np.ndarray) -> np.ndarray:
+    """``work`` with its parts joined by cheapest paths through the working pixels that hold
+    some of the silhouette (``area`` >= REACH_COVERAGE; the cost of a step is 1 / coverage).
+
+    The blur (and, for a big photo, the downsampling) can erase a thin stroke's working
+    pixels (a pencil neck next to a round head): the silhouette is one part, so is its
+    working mask. Parts not reachable so stay apart.
+    """
+    from skimage.graph import MCP_Geometric
+
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(work.astype(np.uint8), connectivity=8)
+    if n <= 2:
+        return work
+    reach = (area >= REACH_COVERAGE) | work
+    cost = np.where(work, 1.0, np.where(reach, 1.0 / np.maximum(area, REACH_COVERAGE), np.inf))
+    main = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+    mcp = MCP_Geometric(cost, fully_connected=True)
+    cum, _ = mcp.find_costs(np.argwhere(labels == main))
+    work = work.copy()
+    for k in range(1, n):
+        if k == main:
+            continue
+        yy, xx = np.nonzero(labels == k)
+        m = int(np.argmin(cum[yy, xx]))
+        if not np.isfinite(cum[yy[m], xx[m]]):
+            continue
+        for y, x in mcp.traceback((int(yy[m]), int(xx[m]))):
+            work[y, x] = True
+    return work
 
 
 def working_mask(mask: np.ndarray, settings: SkeletonSettings) -> tuple[np.ndarray, Frame]:
     """Downsample the character's bounding box to the working size (boolean, padded).
 
     Gaussian pyramid, then area resize, then a blur of ``blur_sigma`` working
-    pixels and a threshold at 0.5; only the largest 8-connected part is kept.
+    pixels and a threshold at 0.5; thin strokes the blur erased are added back, and
+    parts that fell apart are joined again along the silhouette (:func:`_reconnect`);
+    only the largest 8-connected part is kept (of a silhouette in one part, that is all).
     Returns the working mask and its :class:`Frame`.
     """
     points = cv2.findNonZero(mask.astype(np.uint8))
@@ -225,6 +338,7 @@ def working_mask(mask: np.ndarray, settings: SkeletonSettings) -> tuple[np.ndarr
     square = np.ones((3, 3), np.uint8)
     thick = cv2.dilate(cv2.morphologyEx(low, cv2.MORPH_OPEN, square), square)
     work |= (low > 0) & (thick == 0)
+    work = _reconnect(work, area)
     if not work.any():
         # A silhouette thinner than the blur: keep its densest working pixel.
         work[np.unravel_index(int(np.argmax(small)), small.shape)] = True
@@ -711,8 +825,13 @@ def skeleton_graph_data(mask: np.ndarray, settings: SkeletonSettings = SkeletonS
     the branch's traced (x, y) pixel path in full-resolution pixels from node
     a to node b. The graph is a tree (possibly a single node with no edges,
     for a silhouette whose skeleton is a point). Also returns, as a third
-    item, a dict of working data (``work``, ``dist``, ``frame``, ``graph``).
+    item, a dict of working data (``work``, ``dist``, ``frame``, ``graph``,
+    and ``mask``: the silhouette as one part, see :func:`join_parts`).
     """
+    mask, bridged, dropped = join_parts(mask, BRIDGE_GAP)
+    if bridged or dropped:
+        log.warning("the mask has %d parts: %d bridged to the largest, %d farther than %.3g x its size dropped",
+                    bridged + dropped + 1, bridged, dropped, BRIDGE_GAP)
     work, frame = working_mask(mask, settings)
     dist = cv2.distanceTransform(work.astype(np.uint8), cv2.DIST_L2, 5)
     size = float(settings.working_size)
@@ -730,7 +849,7 @@ def skeleton_graph_data(mask: np.ndarray, settings: SkeletonSettings = SkeletonS
     remap = {n: i for i, n in enumerate(used)}
     joints = frame.to_full(np.array([graph.nodes[n] for n in used])) if used else np.zeros((0, 2))
     edges = [(remap[graph.edges[e][0]], remap[graph.edges[e][1]], frame.to_full(graph.edges[e][2])) for e in graph.live()]
-    return joints, edges, {"work": work, "dist": dist, "frame": frame, "graph": graph}
+    return joints, edges, {"work": work, "dist": dist, "frame": frame, "graph": graph, "mask": mask}
 
 
 # --------------------------------------------------------------------------- bones
@@ -978,7 +1097,8 @@ def skeletonize(mask: np.ndarray, settings: SkeletonSettings = SkeletonSettings(
     if mask.ndim != 2 or not mask.any():
         raise ValueError("the mask is empty (no character pixels)")
     joints_xy, edges, data = skeleton_graph_data(mask, settings)
-    work, dist, frame, graph = data["work"], data["dist"], data["frame"], data["graph"]
+    # from here on the silhouette is the one skeletonized: near parts bridged, far ones dropped
+    work, dist, frame, graph, mask = data["work"], data["dist"], data["frame"], data["graph"], data["mask"]
     full_per_work = frame.scale
     height_px = settings.working_size * full_per_work  # longer bbox side, full-res px
     min_len = settings.min_bone_length * height_px

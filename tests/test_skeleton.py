@@ -108,6 +108,43 @@ def bent_leg() -> np.ndarray:
     return img > 127
 
 
+def pencil_stick_figure(height: int = 1000, size=(1200, 1600), t: int = 3):
+    """A faint pencil stick figure: a big filled disc head on a ``t``-px neck, ``t``-px stick
+    torso, arms and legs, ``height`` px tall on a (rows, cols) = ``size`` photo.
+
+    Returns the mask and its five limb tips (x, y): head top, two hands, two feet.
+    """
+    img = np.zeros(size, np.uint8)
+    cx, top, u = size[1] // 2, (size[0] - height) // 2, height / 1000
+    r = int(0.1 * height)
+    cv2.circle(img, (cx, top + r), r, 255, -1)
+    neck, shoulder = top + 2 * r, top + 2 * r + int(60 * u)
+    hip, foot = shoulder + int(330 * u), top + height
+    cv2.line(img, (cx, neck - 2), (cx, hip), 255, t)
+    hands = [(int(cx - 330 * u), int(shoulder + 170 * u)), (int(cx + 320 * u), int(shoulder + 110 * u))]
+    feet = [(int(cx - 200 * u), foot), (int(cx + 210 * u), int(foot - 8 * u))]
+    for end in hands:
+        cv2.line(img, (cx, int(shoulder + 40 * u)), end, 255, t)
+    for end in feet:
+        cv2.line(img, (cx, hip), end, 255, t)
+    return img > 0, [(cx, top)] + hands + feet
+
+
+def broken_neck_stick_figure():
+    """The pipeline's mask of study drawing 01_stick_figure_pencil, redrawn: on a 1600x1200
+    photo a 325 px tall pencil stick figure, its filled round head (with the neck's start)
+    2-3 px apart from the rest (the neck, 10 px pencil strokes for arms and legs), the head
+    the larger of the two parts. Returns the mask and its five limb tips (x, y)."""
+    img = np.zeros((1200, 1600), np.uint8)
+    cv2.circle(img, (503, 770), 43, 255, -1)
+    cv2.line(img, (501, 805), (500, 815), 255, 10)  # the neck's start, on the head
+    cv2.line(img, (499, 829), (497, 838), 255, 10)  # the neck below the gap
+    for a, b in [((497, 834), (433, 804)), ((497, 834), (590, 875)), ((497, 834), (501, 922)),
+                 ((501, 922), (467, 1048)), ((501, 922), (546, 1046))]:
+        cv2.line(img, a, b, 255, 10)
+    return img > 0, [(503, 727), (431, 805), (593, 877), (466, 1051), (546, 1050)]
+
+
 SHAPES = {
     "stick": (stick_figure, 5),
     "quadruped": (quadruped, 6),
@@ -295,6 +332,96 @@ def test_command_line_and_overlay(tmp_path):
     overlay = cv2.imread(str(tmp_path / "o.png"))
     assert overlay is not None and overlay.shape[2] == 3 and overlay.shape[0] > 100
     assert (overlay[..., 2] > 150).any() and (overlay[..., 0] < 100).any()  # red root bone drawn
+
+
+# --------------------------------------------------------------------------- thin connections
+
+
+def _tip_points(skeleton: dict) -> np.ndarray:
+    return np.array([[j["x"], j["y"]] for j in skeleton["joints"] if j["degree"] == 1])
+
+
+def _assert_reaches(skeleton: dict, true_tips, tolerance: float) -> None:
+    """Every true tip has a skeleton tip within ``tolerance`` px, and the tip count is within one."""
+    found = _tip_points(skeleton)
+    assert abs(len(found) - len(true_tips)) <= 1, f"{len(found)} tips, expected {len(true_tips)}"
+    for xy in true_tips:
+        d = float(np.min(np.hypot(*(found - np.array(xy, float)).T)))
+        assert d <= tolerance, f"no skeleton tip near {xy} (nearest {d:.0f} px): a limb is lost"
+
+
+def _assert_covers(skeleton: dict, mask: np.ndarray, tolerance: float) -> None:
+    """Every pixel of the silhouette's own skeleton (its medial axis, thinned at full resolution)
+    lies within ``tolerance`` px of a bone, outside a disc head's inner part: no limb is lost."""
+    from skimage.morphology import skeletonize as thin
+
+    pts = np.array([[j["x"], j["y"]] for j in skeleton["joints"]])
+    segs = np.array([[pts[b["joints"][0]], pts[b["joints"][1]]] for b in skeleton["bones"]])
+    ys, xs = np.nonzero(thin(mask))
+    q = np.stack([xs + 0.5, ys + 0.5], axis=1)
+    p, d = segs[:, 0][None], (segs[:, 1] - segs[:, 0])[None]
+    t = np.clip(np.sum((q[:, None] - p) * d, axis=2) / np.maximum(np.sum(d * d, axis=2), 1e-9), 0, 1)
+    gap = np.hypot(*(q[:, None] + 0 - (p + t[..., None] * d)).transpose(2, 0, 1)).min(axis=1)
+    assert gap.max() <= tolerance, f"silhouette skeleton at {q[np.argmax(gap)]} is {gap.max():.0f} px from any bone"
+
+
+@pytest.mark.parametrize("height, size, t", [
+    (1000, (1200, 1600), 3),  # the brief's case: 3 px strokes on a 1600x1200 photo
+    (1100, (1200, 1600), 2),  # 2 px strokes: the blur at the working size erased leg pieces
+    (1500, (1600, 1200), 2),  # portrait photo, the figure 1500 px tall
+    (2000, (2400, 3200), 3),  # a bigger photo: the downsampling itself thins the strokes away
+])
+def test_thin_pencil_stick_figure_keeps_every_limb(height, size, t):
+    """A thin connection in the mask stays a connection in the skeleton (a 3 px neck beside a
+    big filled head, 2-3 px limbs): all five tips are reached and no limb is lost."""
+    mask, true_tips = pencil_stick_figure(height, size, t)
+    assert cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)[0] == 2
+    work, _ = sk.working_mask(mask, SETTINGS)
+    assert cv2.connectedComponents(work.astype(np.uint8), connectivity=8)[0] == 2, "working mask fell apart"
+    skeleton = sk.skeletonize(mask, SETTINGS, "pencil")
+    assert_valid(skeleton, mask)
+    _assert_reaches(skeleton, true_tips, 0.03 * height)
+    _assert_covers(skeleton, mask, 0.03 * height + 0.1 * height)  # (the head's disc: up to its radius)
+
+
+def test_mask_broken_at_the_neck_keeps_the_body():
+    """Regression, study drawing 01_stick_figure_pencil: the extraction left its round head 2-3 px
+    apart from the neck; keeping only the largest part (the head) lost the whole body, leaving
+    two bones on the head. The near part is bridged: 5 tips, every limb, bones inside the
+    silhouette except where they cross the gap."""
+    mask, true_tips = broken_neck_stick_figure()
+    assert cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)[0] == 3  # two parts
+    skeleton = sk.skeletonize(mask, SETTINGS, "01-stick-figure-pencil")
+    joined, bridged, dropped = sk.join_parts(mask, sk.BRIDGE_GAP)
+    assert (bridged, dropped) == (1, 0)
+    assert_valid(skeleton, joined)
+    assert not bone_lengths_ok(skeleton, mask)
+    _assert_reaches(skeleton, true_tips, 10)
+    _assert_covers(skeleton, joined, 45)
+    pts = np.array([[j["x"], j["y"]] for j in skeleton["joints"]])
+    for b in skeleton["bones"]:  # against the mask itself, only the 3 px gap is outside
+        a, c = b["joints"]
+        outside = (1 - sk.inside_fraction(mask, pts[a], pts[c])) * b["length"]
+        assert outside <= 5, f"bone {b['id']}: {outside:.1f} px outside the mask"
+    assert skeleton["pixels_per_metre"] == pytest.approx(mask.any(axis=1).sum())
+
+
+def test_join_parts_bridges_near_parts_and_drops_far_ones():
+    img = np.zeros((400, 400), np.uint8)
+    cv2.line(img, (50, 200), (250, 200), 255, 12)  # the character
+    cv2.line(img, (265, 200), (330, 200), 255, 12)  # its leg, broken off by a few px
+    cv2.circle(img, (60, 60), 20, 255, -1)  # a stray mark (a sun), far away
+    mask = img > 0
+    joined, bridged, dropped = sk.join_parts(mask, sk.BRIDGE_GAP)
+    assert (bridged, dropped) == (1, 1)
+    assert cv2.connectedComponents(joined.astype(np.uint8), connectivity=8)[0] == 2
+    assert not joined[40:80, 40:80].any() and joined[196:205, 245:265].all()
+    assert (joined & ~mask).sum() <= 12 * 12  # the bridge is no wider than the strokes
+    same, n_bridged, n_dropped = sk.join_parts(joined, sk.BRIDGE_GAP)
+    assert (n_bridged, n_dropped) == (0, 0) and np.array_equal(same, joined)
+    skeleton = sk.skeletonize(mask, SETTINGS, "broken")
+    assert tips(skeleton) == 2
+    assert max(j["x"] for j in skeleton["joints"]) > 320  # the broken-off leg is covered
 
 
 strokes = st.lists(

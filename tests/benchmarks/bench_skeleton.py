@@ -1,6 +1,6 @@
 """Benchmark of the skeletonization stage: limb-tip counts and speed.
 
-Usage: .venv/bin/python tests/benchmarks/bench_skeleton.py [GROUND_TRUTH_DIR]
+Usage: .venv/bin/python tests/benchmarks/bench_skeleton.py [GROUND_TRUTH_DIR] [--results DIR]
 
 For every generated study drawing (``study/ground_truth/<name>.png`` with its
 ``<name>.json`` giving ``n_limb_tips``) it reads the mask PNG, skeletonizes it
@@ -10,7 +10,8 @@ tips, within one, bones, inside-rule violations, bone-length violations, time
 in ms including reading the PNG) and a summary (fraction within one,
 violations, mean and max time), once for the ground-truth silhouettes and once
 for the masks the pipeline extracted from the photos
-(``results/<name>/mask.png``, when present), then times a 4032x3024 mask (a
+(``<results>/<name>/mask.png``, when present; ``--results`` defaults to the
+repository's ``results/``), then times a 4032x3024 mask (a
 ground-truth mask, or a synthetic stick figure when there is none, upscaled
 and written to a temporary PNG). Times are also given as a ratio to reading
 the PNG alone, the baseline measured in the same run. Not a test: it asserts
@@ -87,16 +88,22 @@ def table(title: str, items: list[tuple[str, Path, int]]) -> None:
 
 
 def main(argv: list[str]) -> int:
-    folder = Path(argv[0]) if argv else REPO / "study" / "ground_truth"
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("ground_truth", nargs="?", type=Path, default=REPO / "study" / "ground_truth")
+    parser.add_argument("--results", type=Path, default=REPO / "results",
+                        help="folder with the pipeline's <name>/mask.png (default: results/)")
+    args = parser.parse_args(argv)
+    folder, results = args.ground_truth, args.results
     items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
     sk.skeletonize(__import__("test_skeleton").stick_figure(), SETTINGS, "warm-up")  # imports, caches
     truth = {p.stem: int(json.loads(p.with_suffix(".json").read_text())["n_limb_tips"]) for p in items}
     if items:
         table("ground-truth silhouettes (study/ground_truth/<name>.png)", [(p.stem, p, truth[p.stem]) for p in items])
-        piped = [(n, REPO / "results" / n / "mask.png", t) for n, t in truth.items()
-                 if (REPO / "results" / n / "mask.png").exists()]
+        piped = [(n, results / n / "mask.png", t) for n, t in truth.items() if (results / n / "mask.png").exists()]
         if piped:
-            table("masks the pipeline extracted from the photos (results/<name>/mask.png)", piped)
+            table(f"masks the pipeline extracted from the photos ({results}/<name>/mask.png)", piped)
     else:
         print(f"(no ground truth in {folder})")
 
