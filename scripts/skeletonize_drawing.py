@@ -32,8 +32,9 @@ becomes a bone. Made robust here:
    branches kept are a maximum spanning tree weighted by each branch's median
    thickness (distance transform), so every cycle loses its *thinnest* branch
    (the weakest link: a hand touching a hip, two feet touching). The branch is
-   not deleted but cut at its thinnest pixel, so the material on both sides
-   stays covered; the two stubs this leaves are pruned in step 5 when short.
+   not deleted but cut at its thinnest pixel (of an evenly thick branch, next
+   to its thinner junction), so the material on both sides stays covered; a
+   stub this leaves is pruned in step 5 when shorter than a side branch.
 5. **Spurs.** A terminal branch's *protrusion* is how far it reaches beyond
    the maximal disk at its junction (its path length outside that disk plus
    the disk radius at its end). It is pruned when the protrusion is below
@@ -606,8 +607,9 @@ def cut_cycles(graph: Graph) -> None:
 
     Every branch left out of the tree (the thinnest of its cycle; among
     branches within 25 % of the same thickness, the longest) is cut at its
-    thinnest interior pixel (among near-ties, the one nearest its middle) into
-    two dangling branches with new end nodes.
+    thinnest interior pixel (among near-ties, the one nearest its end at the
+    thinner junction, or the middle of a closed loop) into two dangling
+    branches with new end nodes.
     """
     order = []
     for e in graph.live():
@@ -638,9 +640,17 @@ def cut_cycles(graph: Graph) -> None:
             continue
         r = graph.path_dist(path)
         idx = np.arange(2, n - 2)
-        # thinnest interior pixel, ties nearest the middle
+        # Thinnest interior pixel. Among near-ties (a branch of even thickness: an arm whose
+        # hand touches the tail), the one nearest the end at the thinner junction, so the
+        # branch stays one limb of the thicker part with its free end at the touch (the
+        # stub left on the other side is pruned with the spurs); in a closed loop, the
+        # one nearest the middle.
         thin = idx[r[idx] <= 1.1 * r[idx].min() + 0.5]
-        k = int(thin[np.argmin(np.abs(thin - (n - 1) / 2))])
+        if a == b:
+            target = (n - 1) / 2
+        else:
+            target = 0 if graph.radius(graph.nodes[a]) < graph.radius(graph.nodes[b]) else n - 1
+        k = int(thin[np.argmin(np.abs(thin - target))])
         left, right = path[:k], path[k + 1 :]
         ta = graph.add_node(left[-1])
         graph.cut_ends.update({ta, ta + 1})
@@ -708,7 +718,10 @@ def prune_spurs(graph: Graph, spur_ratio: float, min_length: float, side_length:
             p = protrusion(graph, e, j)
             rj = graph.radius(graph.nodes[j])
             reach = graph.length(e) + graph.radius(graph.nodes[end])
-            if p < spur_ratio * rj or reach < min_length:
+            # A stub left by cutting a cycle is no limb of its own: the short side of a hand
+            # touching the tail, a foot touching the other foot; it goes when shorter than a
+            # side branch (the long side keeps its free end at the touch).
+            if p < spur_ratio * rj or reach < min_length or (end in graph.cut_ends and reach < side_length):
                 score = (0, p / max(rj, 1e-6), e)
             elif reach < side_length:
                 if j not in depth_cache:
