@@ -700,6 +700,52 @@ def _depths(graph: Graph, junction: int, inc: dict[int, list[int]]) -> dict[int,
     return out
 
 
+CORNER_TAPER = 0.25  # radius lost per px along a branch, above which it runs into a corner
+CORNER_REACH = 2.0  # a corner branch is shorter than this times its junction's radius
+CORNER_ANGLE = 120.0  # degrees: an outline turning sharper than this at a branch's end is a corner
+
+
+def _is_corner(graph: Graph, e: int, junction: int) -> bool:
+    """Whether a terminal branch runs into a corner of the outline rather than along a limb.
+
+    Beyond its junction's maximal disk a limb keeps its thickness; the medial
+    axis into a corner of a wide part (a dress's hem, a square body's corner)
+    tapers like the wedge it bisects, its radius falling by sin(half the
+    corner's angle) per px. A branch shorter than ``CORNER_REACH`` x the
+    junction's radius whose radius falls by more than ``CORNER_TAPER`` per px
+    (least-squares slope), never widens again on the way (a round head on a
+    neck narrows, then widens) and ends where the outline is sharper than
+    ``CORNER_ANGLE`` (a round head's cap is not) is a corner.
+    """
+    path = graph.oriented_path(e, junction)
+    rj = graph.radius(graph.nodes[junction])
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    if cum[-1] >= CORNER_REACH * rj:
+        return False
+    outside = np.hypot(*(path - graph.nodes[junction]).T) > rj
+    if outside.sum() < 4:
+        return False
+    s, r = cum[outside], graph.path_dist(path)[outside]
+    # a wedge narrows all the way; a head on a neck widens again after the neck
+    if float(np.max(r - np.minimum.accumulate(r))) > max(1.0, 0.1 * rj):
+        return False
+    slope = -float(np.polyfit(s, r, 1)[0])
+    if slope <= CORNER_TAPER:
+        return False
+    # and the outline is sharp there: a circle of half the junction's radius around the
+    # end is inside the silhouette for less than a third of its length (an angle under
+    # 120 degrees; a round head's cap, drawn round, holds about half)
+    end = path[-1]
+    a = np.linspace(0, 2 * np.pi, 72, endpoint=False)
+    rho = max(3.0, 0.5 * rj)
+    ring = np.rint(end + rho * np.stack([np.cos(a), np.sin(a)], axis=1)).astype(int)
+    h, w = graph.dist.shape
+    ok = (ring[:, 0] >= 0) & (ring[:, 0] < w) & (ring[:, 1] >= 0) & (ring[:, 1] < h)
+    inside = np.zeros(len(ring), dtype=bool)
+    inside[ok] = graph.dist[ring[ok, 1], ring[ok, 0]] > 0
+    return float(inside.mean()) < CORNER_ANGLE / 360.0
+
+
 def prune_spurs(graph: Graph, spur_ratio: float, min_length: float, side_length: float = 0.0) -> None:
     """Remove terminal branches that do not protrude enough (see module docstring), least first.
 
@@ -721,7 +767,8 @@ def prune_spurs(graph: Graph, spur_ratio: float, min_length: float, side_length:
             # A stub left by cutting a cycle is no limb of its own: the short side of a hand
             # touching the tail, a foot touching the other foot; it goes when shorter than a
             # side branch (the long side keeps its free end at the touch).
-            if p < spur_ratio * rj or reach < min_length or (end in graph.cut_ends and reach < side_length):
+            if (p < spur_ratio * rj or reach < min_length or (end in graph.cut_ends and reach < side_length)
+                    or _is_corner(graph, e, j)):
                 score = (0, p / max(rj, 1e-6), e)
             elif reach < side_length:
                 if j not in depth_cache:

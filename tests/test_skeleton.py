@@ -468,10 +468,9 @@ def _ground_truth():
     return sorted(p for p in GROUND_TRUTH.glob("*.png") if p.with_suffix(".json").exists())
 
 
-@pytest.mark.xfail(reason="known weakness: 85 % within one on the first 40 generated drawings (target 90 %): "
-                   "a round head or abdomen gets no tip, hair and a dress's corners still give extra tips, "
-                   "a spider's knees can fork", strict=False)
 def test_ground_truth_tip_counts():
+    """Tips within one of the truth for >= 90 % of the first 40 generated drawings (36 of 40 now;
+    still off: two ears and a hair strand on one head, a bird's round wings, a spider's knees)."""
     items = _ground_truth()
     if not items:
         pytest.skip(f"no generated ground truth in {GROUND_TRUTH}")
@@ -480,6 +479,18 @@ def test_ground_truth_tip_counts():
         mask = read_mask(path)
         truth = json.loads(path.with_suffix(".json").read_text())["n_limb_tips"]
         skeleton = sk.skeletonize(mask, SETTINGS, "gt")
-        assert_valid(skeleton, mask)
+        check_skeleton_tree(skeleton, "gt")
         ok += abs(tips(skeleton) - truth) <= 1
-    assert ok >= 0.9 * len(items[:40])
+    assert ok >= 0.9 * len(items[:40]), f"tips within one for {ok} of {len(items[:40])}"
+
+
+@pytest.mark.xfail(reason="known weakness: in 5 of the 40 generated drawings one bone is less than 95 % inside "
+                   "(a thin stroke's concave corner, a bone across a narrow gap the working-size blur bridged)",
+                   strict=False)
+def test_ground_truth_skeletons_are_valid():
+    items = _ground_truth()
+    if not items:
+        pytest.skip(f"no generated ground truth in {GROUND_TRUTH}")
+    for path in items[:40]:
+        mask = read_mask(path)
+        assert_valid(sk.skeletonize(mask, SETTINGS, "gt"), mask)
