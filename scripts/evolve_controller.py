@@ -144,6 +144,8 @@ def make_optimizer(name: str, dimension: int, evolution: Mapping[str, Any], seed
 # --------------------------------------------------------------------------------------
 
 _WORKER: dict[str, Any] = {}
+POOL_FRACTION = 1.0
+"""Default batch size of each process, as a fraction of its share of the population (speed only)."""
 
 
 def _worker_init(plan: creature.Plan, settings: dict, counter) -> None:
@@ -173,20 +175,23 @@ def _worker_evaluate(task: tuple[np.ndarray, int]) -> tuple[np.ndarray, creature
 class PopulationEvaluator:
     """Evaluate populations of genomes on ``processes`` processes that share the work.
 
-    With one process the population is stepped in lock-step. With more, every process keeps a
-    pool of at most ``pool_fraction`` x population / processes individuals in lock-step and,
-    whenever some end (most runs of early generations end within a second), starts the next
-    genome not yet taken by any process (a shared counter), so that the processes stay busy
-    with full batches and finish a generation together. Since every individual has its own
-    world and its own step count, which process simulates it, when, and beside whom, does not
-    change any fitness. Use as a context manager (closes the pool).
+    With one process the population is stepped in lock-step. With more, each process takes
+    genomes from a shared counter (whichever asks first gets the next one) and steps at most
+    ``pool_fraction`` x population / processes of them at a time in lock-step, starting the
+    next genome not yet taken whenever one of its runs ends. A fraction below 1 leaves genomes
+    in the shared queue to balance generations in which many runs end early, at the price of
+    smaller batches (the per-step Python cost is per batch): on the 12-bone paper benchmark
+    with the GA, 0.6 took 22.8 s, 0.8 21.1 s and 1.0 17.2 s, hence the default
+    (:data:`POOL_FRACTION`). Since every individual has its own world and its own step count,
+    which process simulates it, when, and beside whom, changes no fitness. Use as a context
+    manager (closes the pool).
     """
 
     def __init__(self, plan: creature.Plan, settings: Mapping[str, Any], processes: int = 1,
-                 pool_fraction: float = 0.6) -> None:
+                 pool_fraction: float | None = None) -> None:
         self.plan, self.settings = plan, creature.full_settings(settings)
         self.processes = max(int(processes), 1)
-        self.pool_fraction = float(pool_fraction)
+        self.pool_fraction = POOL_FRACTION if pool_fraction is None else float(pool_fraction)
         self._pool = None
         if self.processes > 1:
             context = multiprocessing.get_context("fork")
@@ -227,7 +232,7 @@ class PopulationEvaluator:
 
 
 def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed: int, processes: int = 1,
-           log: Callable[[str], None] | None = None) -> dict[str, Any]:
+           log: Callable[[str], None] | None = None, pool_fraction: float | None = None) -> dict[str, Any]:
     """Evolve a controller for ``skeleton``; return the genome file's content (see the module docstring).
 
     The same skeleton, settings and seed give the same result (except ``wall_time_s``),
@@ -243,7 +248,7 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
     best, mean, median = np.zeros(generations), np.zeros(generations), np.zeros(generations)
     ends = np.zeros((generations, len(creature.CAUSES)), dtype=np.int64)
     best_weights, best_fitness, best_distance, best_generation = np.zeros(layout.n_weights), -np.inf, 0.0, -1
-    with PopulationEvaluator(plan, settings, processes) as evaluate_population:
+    with PopulationEvaluator(plan, settings, processes, pool_fraction) as evaluate_population:
         for g in range(generations):
             genomes = optimizer.ask()
             result = evaluate_population(genomes)

@@ -136,7 +136,7 @@ DEFAULT_PHYSICS: dict[str, Any] = {
 """Physics settings (the config's ``physics`` section); see :func:`physics_settings`."""
 
 DEFAULT_EVOLUTION: dict[str, Any] = {
-    "optimizer": "CMA",
+    "optimizer": "GA",
     "population": 100,
     "generations": 40,
     "seconds": 15.0,

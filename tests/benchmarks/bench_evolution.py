@@ -99,13 +99,16 @@ def main(argv):
                         help="generations of the plain loop to time (scaled up to the evolution's creature-steps)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--optimizer", default=creature.DEFAULT_EVOLUTION["optimizer"])
+    parser.add_argument("--pool-fraction", type=float, default=None,
+                        help="each process's batch as a fraction of its share (default: the stage's)")
     args = parser.parse_args(argv)
     skeleton = read_skeleton(args.skeleton) if args.skeleton else creature.example_skeleton("twelve")
     settings = creature.full_settings({"evolution": {"generations": args.generations, "population": args.population,
                                                      "seconds": args.seconds, "optimizer": args.optimizer}})
     plan = creature.plan_creature(skeleton, settings["physics"])
     print(f"{skeleton['drawing']}: {plan.n_bones} bones, {args.generations} x {args.population} x {args.seconds} s, "
-          f"optimizer {args.optimizer}, {args.threads} processes; load average {os.getloadavg()[0]:.2f}")
+          f"optimizer {args.optimizer}, {args.threads} processes, pool fraction "
+          f"{ec.POOL_FRACTION if args.pool_fraction is None else args.pool_fraction}; load average {os.getloadavg()[0]:.2f}")
 
     # 1. doodlewalk, keeping each generation's genomes and steps (cheap copies).
     generations, steps_per_generation = [], []
@@ -119,7 +122,7 @@ def main(argv):
 
     ec.PopulationEvaluator.__call__ = keeping_call
     started = time.perf_counter()
-    genome = ec.evolve(skeleton, settings, args.seed, args.threads)
+    genome = ec.evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
     t_evolution = time.perf_counter() - started
     ec.PopulationEvaluator.__call__ = original
     steps = np.concatenate(steps_per_generation)
