@@ -118,8 +118,11 @@ physics:
   blob_gain: 5.0
 
 evolution:
-  # The paper: population 100, 40 generations, 15 s of simulation each.
-  optimizer: CMA
+  # The paper: population 100, 40 generations, 15 s of simulation each, and its
+  # genetic algorithm (revonet 0.2's set-up, the ga_* keys below): on six corpus
+  # drawings x 3 seeds it beat CMA-ES and TwoPointsDE at generations 10, 20 and 40
+  # (tests/benchmarks/bench_optimizers.py), and its update costs ~2 ms a generation.
+  optimizer: GA
   population: 100
   generations: 40
   seconds: 15.0

@@ -329,8 +329,8 @@ properties:
     properties:
       optimizer:
         type: string
-        description: CMA, DiagonalCMA, DE, TwoPointsDE, GA (the paper's revonet set-up), or any other nevergrad optimizer name.
-        default: CMA
+        description: GA (the paper's revonet set-up), CMA, DiagonalCMA, DE, TwoPointsDE, or any other nevergrad optimizer name.
+        default: GA
       population:
         type: integer
         minimum: 2
