@@ -53,6 +53,8 @@ extraction:
   max_paper_noise: 0.08
   # Margin around the character in sprite.png (fraction of its size).
   sprite_margin_fraction: 0.05
+  # The sprite is a texture: its longer side is at most this (0: no cap).
+  sprite_max_px: 1024
   # Refuse photos above this many megapixels before decoding them
   # (a 30000 x 30000 image or a decompression bomb), or below this side.
   max_megapixels: 64.0

@@ -31,6 +31,7 @@ every artifact. A photo with a real alpha channel uses it instead of steps 2-5.
 
 import argparse
 import logging
+import math
 import sys
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -88,6 +89,9 @@ class ExtractionSettings:
         deviation of its ink strength) has no clear character.
     sprite_margin_fraction: margin around the character in the sprite, as a
         fraction of its larger side.
+    sprite_max_px: the sprite's longer side is at most this many pixels (a
+        texture; 0 keeps the photo's resolution); ``sprite_scale`` in the
+        record gives sprite pixels per mask pixel.
     max_megapixels, min_side_px: photos above or below these sizes are refused
         before decoding.
     """
@@ -111,6 +115,7 @@ class ExtractionSettings:
     max_ink_fraction: float = 0.5
     max_paper_noise: float = 0.08
     sprite_margin_fraction: float = 0.05
+    sprite_max_px: int = 1024
     max_megapixels: float = 64.0
     min_side_px: int = 64
 
@@ -543,8 +548,17 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
             raise RefusedDrawing("no drawing found: the page looks blank")
         x0, y0, x1, y1 = rough_candidates[0].bbox
         size = max(x1 - x0, y1 - y0)
-        ink = bridge_facing_ends(ink, round(settings.end_gap_fraction * size))
-        silhouette = fill_enclosed(ink, max(1, round(settings.gap_fraction * size / 2)))
+        # The costly gap closing runs only around the strongest candidates;
+        # elsewhere the rough fill stands (it only ranks the other candidates).
+        best = rough_candidates[0].score
+        boxes = np.array([c.bbox for c in rough_candidates[:5] if c.score >= 0.1 * best])
+        reach = round((settings.end_gap_fraction + settings.gap_fraction) * size) + 4
+        rx0, ry0 = np.maximum(boxes[:, :2].min(axis=0) - reach, 0)
+        rx1, ry1 = np.minimum(boxes[:, 2:].max(axis=0) + reach, [cols, rows])
+        region = (slice(ry0, ry1), slice(rx0, rx1))
+        bridged = bridge_facing_ends(ink[region], round(settings.end_gap_fraction * size))
+        silhouette = rough.copy()
+        silhouette[region] = fill_enclosed(bridged, max(1, round(settings.gap_fraction * size / 2)))
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
     first = group_pieces(silhouette, 1, settings.speck_fraction)
@@ -599,22 +613,44 @@ def sprite_box(bbox: tuple[int, int, int, int], shape: tuple[int, int], margin_f
     return max(0, x0 - margin), max(0, y0 - margin), min(cols, x1 + margin), min(rows, y1 + margin)
 
 
-def make_sprite(rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], rim_px: int = 4) -> np.ndarray:
-    """An RGBA sprite (uint8, RGB order) cropped to ``box``, alpha 255 on the character and 0 elsewhere.
+def sprite_scale(box: tuple[int, int, int, int], max_px: int) -> float:
+    """Sprite pixels per mask pixel: 1, or less so the sprite's longer side is at most ``max_px`` (0: no cap)."""
+    longest = max(box[2] - box[0], box[3] - box[1])
+    return 1.0 if max_px <= 0 or longest <= max_px else max_px / longest
 
-    Transparent pixels within ``rim_px`` of the character keep the photo's
-    colour (a texture filter blends them into the edge); further out they take
-    the rim's mean colour, so no dark or paper-coloured halo appears when the
-    texture is minified, and the PNG is smaller and faster to write.
+
+def make_sprite(
+    rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], scale: float = 1.0, rim_px: int = 4
+) -> np.ndarray:
+    """An RGBA sprite (uint8, RGB order) of the character: ``box`` of the mask frame, scaled by ``scale``.
+
+    ``rgb`` is the upright photo at any resolution (its pixels are mapped onto
+    the mask frame by the ratio of the sizes). Alpha comes from the mask: 255
+    on the character, 0 elsewhere, and in between along the edge where the
+    sprite is smaller than the mask. Transparent pixels within ``rim_px`` of
+    the character keep the photo's colour (a texture filter blends them into
+    the edge); further out they take the rim's mean colour, so no dark or
+    paper-coloured halo appears when the texture is minified, and the PNG is
+    smaller and faster to write.
     """
     x0, y0, x1, y1 = box
-    inside = mask[y0:y1, x0:x1]
-    colour = rgb[y0:y1, x0:x1].copy()
+    width, height = max(1, round((x1 - x0) * scale)), max(1, round((y1 - y0) * scale))
+    inside_full = mask[y0:y1, x0:x1]
+    if (width, height) == (x1 - x0, y1 - y0):
+        alpha = np.where(inside_full, 255, 0).astype(np.uint8)
+    else:
+        alpha = cv2.resize(inside_full.astype(np.uint8) * 255, (width, height), interpolation=cv2.INTER_AREA)
+    ratio_x, ratio_y = rgb.shape[1] / mask.shape[1], rgb.shape[0] / mask.shape[0]
+    crop = rgb[round(y0 * ratio_y) : round(y1 * ratio_y), round(x0 * ratio_x) : round(x1 * ratio_x)]
+    if crop.shape[1] != width or crop.shape[0] != height:
+        shrink = crop.shape[1] > width
+        crop = cv2.resize(crop, (width, height), interpolation=cv2.INTER_AREA if shrink else cv2.INTER_LINEAR)
+    colour = np.ascontiguousarray(crop)
+    inside = alpha > 0
     rim = cv2.dilate(inside.astype(np.uint8), disk(rim_px)).astype(bool)
     edge = rim & ~inside
     if edge.any():
         colour[~rim] = np.round(colour[edge].mean(axis=0)).astype(np.uint8)
-    alpha = np.where(inside, 255, 0).astype(np.uint8)
     return np.dstack([colour, alpha])
 
 
@@ -637,10 +673,14 @@ def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: b
         bbox = check_character_size(mask, settings)
     except RefusedDrawing as error:
         raise RefusedDrawing(f"{name}: {error}") from error
-    if with_sprite and photo.rgb.shape[1::-1] != tuple(photo.full_size):
-        photo = open_photo(photo_path, limits)
     box = sprite_box(bbox, mask.shape, settings.sprite_margin_fraction)
-    sprite = make_sprite(photo.rgb, mask, box) if with_sprite else None
+    scale = sprite_scale(box, settings.sprite_max_px)
+    if with_sprite:
+        # Decode only as much resolution as the (capped) sprite needs.
+        needed = math.ceil(max(photo.full_size) * scale)
+        if max(photo.rgb.shape[:2]) < needed:
+            photo = open_photo(photo_path, limits, max_side=needed)
+    sprite = make_sprite(photo.rgb, mask, box, scale) if with_sprite else None
     rows, cols = result["working_shape"]
     sx, sy = photo.full_size[0] / cols, photo.full_size[1] / rows
 
@@ -658,6 +698,7 @@ def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: b
         "alpha_used": photo.alpha is not None,
         "character": {"bbox": list(bbox), "area_px": int(np.count_nonzero(mask))},
         "sprite_box": list(box),
+        "sprite_scale": round(scale, 6),
         "candidates": [
             {
                 "bbox": to_full(c.bbox),

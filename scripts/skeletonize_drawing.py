@@ -1562,11 +1562,19 @@ def _load_sprite(path) -> np.ndarray | None:
     return image
 
 
-def _sprite_origin(extraction_path) -> tuple[float, float]:
+def _sprite_box(extraction_path) -> list[float] | None:
+    """The sprite's crop (x0, y0, x1, y1) in mask pixels, from character.json."""
     if extraction_path is None:
-        return (0.0, 0.0)
-    box = read_json(extraction_path).get("sprite_box")
-    return (0.0, 0.0) if not box else (float(box[0]), float(box[1]))
+        return None
+    return read_json(extraction_path).get("sprite_box")
+
+
+def sprite_in_mask_pixels(sprite: np.ndarray, box) -> np.ndarray:
+    """The sprite scaled to its box in mask pixels (a sprite is stored at capped resolution)."""
+    width, height = int(box[2] - box[0]), int(box[3] - box[1])
+    if sprite.shape[1] == width and sprite.shape[0] == height:
+        return sprite
+    return cv2.resize(sprite, (width, height), interpolation=cv2.INTER_LINEAR)
 
 
 def process(mask_path, sprite_path, extraction_path, out_skeleton, out_overlay, drawing, settings) -> dict:
@@ -1581,7 +1589,10 @@ def process(mask_path, sprite_path, extraction_path, out_skeleton, out_overlay, 
              len(skeleton["bones"]), tips, skeleton["root_bone"], 1000 * (time.perf_counter() - start))
     write_skeleton(out_skeleton, skeleton)
     sprite = _load_sprite(sprite_path)
-    origin = _sprite_origin(extraction_path)
+    box = _sprite_box(extraction_path)
+    origin = (0.0, 0.0) if not box else (float(box[0]), float(box[1]))
+    if sprite is not None and box:
+        sprite = sprite_in_mask_pixels(sprite, box)
     if sprite is None:
         sprite, origin = mask_sprite(mask)
     write_png(out_overlay, draw_skeleton(sprite, origin, skeleton))

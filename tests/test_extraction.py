@@ -1,5 +1,7 @@
 """Extraction: the character cut out of a photo, on synthetic pages and real drawings."""
 
+import dataclasses
+
 import cv2
 import numpy as np
 import pytest
@@ -181,3 +183,19 @@ def test_a_circle_left_open_with_a_face_inside_is_filled(tmp_path):
     page[canvas > 0] = (200, 30, 150)
     mask = ed.extract(save_jpeg(tmp_path, "open.jpg", page), SETTINGS)["mask"]
     assert mask[300, 400] and mask[200, 400], "the inside of the open circle belongs to the character"
+
+
+def test_sprite_of_a_phone_photo_is_capped_and_lines_up_with_the_mask(shared_drawings):
+    """The sprite is a texture of at most sprite_max_px; scaled back it covers the mask exactly."""
+    result = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS)
+    x0, y0, x1, y1 = result["record"]["sprite_box"]
+    sprite, scale = result["sprite"], result["record"]["sprite_scale"]
+    assert max(sprite.shape[:2]) == SETTINGS.sprite_max_px
+    assert sprite.shape[:2] == (round((y1 - y0) * scale), round((x1 - x0) * scale))
+    back = cv2.resize(sprite[:, :, 3], (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR) > 127
+    assert iou(back, result["mask"][y0:y1, x0:x1]) > 0.97
+    # The colour is the photo's: a capped sprite equals the full-resolution one, downscaled.
+    full = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", dataclasses.replace(SETTINGS, sprite_max_px=0))
+    small = cv2.resize(full["sprite"][:, :, :3], sprite.shape[1::-1], interpolation=cv2.INTER_AREA)
+    inside = sprite[:, :, 3] == 255
+    assert np.abs(small[inside].astype(int) - sprite[:, :, :3][inside].astype(int)).mean() < 6

@@ -150,6 +150,11 @@ properties:
         maximum: 1
         description: Margin around the character in sprite.png, as a fraction of its larger side.
         default: 0.05
+      sprite_max_px:
+        type: integer
+        minimum: 0
+        description: The sprite's longer side is at most this many pixels (it is a texture; 0 keeps the photo's resolution). character.json's sprite_scale gives sprite pixels per mask pixel.
+        default: 1024
       max_megapixels:
         type: number
         exclusiveMinimum: 0
