@@ -80,7 +80,9 @@ Reproducibility
     ``Step`` call per world per step). Box2D's floating-point results depend on a body's
     position and on the order in which the broadphase finds contacts; with one world each,
     an individual's world is the same bytes whatever else is in the batch, so its fitness
-    does not depend on the batch, its place in it, or the split across processes.
+    does not depend on the batch, its place in it, or the split across processes. Batches may
+    be pooled (:func:`simulate`'s ``take``): a genome starts when another's run ends, and
+    each individual counts its own steps, so when it started changes nothing either.
 """
 
 from __future__ import annotations
