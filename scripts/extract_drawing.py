@@ -776,7 +776,7 @@ def write_outputs(result: dict, mask_path, sprite_path) -> None:
     """Write mask.png and sprite.png atomically."""
     artifacts.write_mask(mask_path, result["mask"])
     sprite = result["sprite"]
-    artifacts.write_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA), level=1)
+    artifacts.write_photo_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA))
 
 
 def find_character(photo_path, record_path, settings: ExtractionSettings) -> dict:

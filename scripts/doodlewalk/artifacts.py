@@ -73,29 +73,44 @@ def read_json(path: str | os.PathLike) -> Any:
         raise ArtifactError(f"{path}: not a readable JSON file ({error})") from error
 
 
-def encode_png(image: np.ndarray, level: int = 6) -> bytes:
+def encode_png(image: np.ndarray, level: int = 6, png_filter: int | None = None) -> bytes:
     """PNG bytes of an 8-bit gray, BGR or BGRA image (OpenCV channel order).
 
-    ``level`` is zlib's compression level (1 fast ... 9 small); it is fixed by
-    the caller, so the same pixels give the same bytes.
+    ``level`` is zlib's compression level (1 fast ... 9 small) and
+    ``png_filter`` one of OpenCV's ``IMWRITE_PNG_FILTER_*`` (None: libpng's
+    adaptive choice per row, the slowest); both are fixed by the caller, so
+    the same pixels give the same bytes.
     """
-    ok, buffer = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, level])
+    params = [cv2.IMWRITE_PNG_COMPRESSION, level]
+    if png_filter is not None:
+        params += [cv2.IMWRITE_PNG_FILTER, png_filter]
+    ok, buffer = cv2.imencode(".png", image, params)
     if not ok:
         raise ArtifactError("could not encode PNG")
     return buffer.tobytes()
 
 
-def write_png(path: str | os.PathLike, image: np.ndarray, level: int = 6) -> None:
-    """Write an 8-bit image (gray, BGR or BGRA) as PNG atomically, at zlib ``level``."""
-    write_bytes(path, encode_png(image, level))
+def write_png(path: str | os.PathLike, image: np.ndarray, level: int = 6, png_filter: int | None = None) -> None:
+    """Write an 8-bit image (gray, BGR or BGRA) as PNG atomically (see :func:`encode_png`)."""
+    write_bytes(path, encode_png(image, level, png_filter))
+
+
+def write_photo_png(path: str | os.PathLike, image: np.ndarray) -> None:
+    """Write photo-like pixels (a sprite) fast: zlib level 1 with the "up" filter.
+
+    Measured on a 2638 x 2307 sprite: half the time of libpng's adaptive
+    filters, and a smaller file.
+    """
+    write_png(path, image, level=1, png_filter=cv2.IMWRITE_PNG_FILTER_UP)
 
 
 def write_mask(path: str | os.PathLike, mask: np.ndarray) -> None:
     """Write a boolean mask as an 8-bit PNG with values 0 and 255.
 
-    Fast compression: two-valued masks compress well at any level.
+    No PNG filter and fast compression: a two-valued mask does not compress
+    better with filters, and writing a 12-megapixel one takes 12 ms instead of 58.
     """
-    write_png(path, np.where(mask, 255, 0).astype(np.uint8), level=1)
+    write_png(path, np.where(mask, 255, 0).astype(np.uint8), level=1, png_filter=cv2.IMWRITE_PNG_FILTER_NONE)
 
 
 def read_mask(path: str | os.PathLike) -> np.ndarray:
