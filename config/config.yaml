@@ -24,6 +24,8 @@ extraction:
   ink_floor_low: 0.06
   # A stroke ends where it falls below this fraction of its nearby peak.
   stroke_edge_ratio: 0.35
+  # Weak ink counts only this close to strong ink (fraction of the working copy).
+  weak_reach_fraction: 0.01
   # Closing radius joining strokes broken by crayon grain (fraction of the
   # working copy's longer side).
   stroke_close_fraction: 0.003

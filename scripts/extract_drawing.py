@@ -63,6 +63,9 @@ class ExtractionSettings:
         turn paper grain into ink.
     stroke_edge_ratio: a pixel is ink only where its strength is at least this
         fraction of the strongest ink nearby (a stroke's edge, as at half maximum).
+    weak_reach_fraction: weak ink (above the low threshold only) is kept
+        within this distance of strong ink, as a fraction of the working
+        copy's longer side (0: no limit).
     stroke_close_fraction: radius of the closing that joins broken strokes, as a
         fraction of the working copy's longer side.
     gap_fraction: widest gap in an outline that still encloses its inside, as
@@ -103,6 +106,7 @@ class ExtractionSettings:
     ink_floor_high: float = 0.12
     ink_floor_low: float = 0.06
     stroke_edge_ratio: float = 0.35
+    weak_reach_fraction: float = 0.01
     stroke_close_fraction: float = 0.003
     gap_fraction: float = 0.06
     end_gap_fraction: float = 0.15
@@ -516,6 +520,11 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
         # spreads around a saturated stroke, and still keeps faint pencil.
         peak = cv2.dilate(strength, disk(max(1, round(0.01 * long_side))))
         ink &= strength > settings.stroke_edge_ratio * peak
+        if settings.weak_reach_fraction > 0:
+            # Weak ink is kept only near strong ink: a stroke's faint edge or a
+            # light pencil line is, a broad soft shadow touching a foot is not.
+            reach = max(1, round(settings.weak_reach_fraction * long_side))
+            ink &= cv2.dilate((strength > high).astype(np.uint8), disk(reach)).astype(bool)
         ink_fraction = float(np.count_nonzero(ink)) / ink.size
         stats.update(
             source="photo",

@@ -69,6 +69,12 @@ properties:
         maximum: 1
         description: Lower bound of the weak-ink threshold, in ink strength.
         default: 0.06
+      weak_reach_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.2
+        description: Weak ink (above the weak threshold only) is kept within this distance of strong ink, as a fraction of the working copy's longer side, so a broad soft shadow touching a stroke is not ink (0 turns the limit off).
+        default: 0.01
       stroke_close_fraction:
         type: number
         minimum: 0
