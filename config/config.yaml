@@ -42,7 +42,7 @@ extraction:
   # within this fraction of the shorter side is not drawing.
   border_band_fraction: 0.08
   # Pieces this close (fraction of the character's size) are one character.
-  join_fraction: 0.03
+  join_fraction: 0.01
   # Pieces smaller than this fraction of the largest piece are specks.
   speck_fraction: 0.01
   # Refuse characters smaller than this fraction of the photo's longer side,
@@ -108,6 +108,9 @@ physics:
   restitution: 0.0
   # Bones thinner or shorter than this (metres) are thickened.
   min_part_m: 0.02
+  # Rotational inertia of every part at least this fraction of the largest part's
+  # (Box2D's solver diverges on tiny tips jointed to a heavy body).
+  min_inertia_fraction: 0.1
   # Parts of one creature do not collide (drawn limbs overlap at joints).
   self_collision: false
   # Revolute joints: angle span of +-0.5 rad around the drawn pose, a motor whose
@@ -142,7 +145,6 @@ evolution:
   max_direction_changes_per_s: 10.0
   direction_hysteresis_rad: 0.05
   max_speed_m_s: 10.0
-  max_angular_speed_rad_s: 30.0
   max_rise_heights: 1.0
   check_every: 15
   failure_score: 0.0

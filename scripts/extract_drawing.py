@@ -112,7 +112,7 @@ class ExtractionSettings:
     end_gap_fraction: float = 0.15
     edge_margin_px: int = 2
     border_band_fraction: float = 0.08
-    join_fraction: float = 0.03
+    join_fraction: float = 0.01
     speck_fraction: float = 0.01
     min_character_fraction: float = 0.03
     min_character_px: int = 40

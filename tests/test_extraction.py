@@ -199,3 +199,11 @@ def test_sprite_of_a_phone_photo_is_capped_and_lines_up_with_the_mask(shared_dra
     small = cv2.resize(full["sprite"][:, :, :3], sprite.shape[1::-1], interpolation=cv2.INTER_AREA)
     inside = sprite[:, :, 3] == 255
     assert np.abs(small[inside].astype(int) - sprite[:, :, :3][inside].astype(int)).mean() < 6
+
+
+def test_a_speech_bubble_beside_the_character_is_another_candidate(shared_drawings):
+    """Regression: the robot's "Hello!" bubble, a little apart from its head, was joined to the robot."""
+    result = ed.extract(shared_drawings / "photos" / "robot_speech_bubble.png", SETTINGS, with_sprite=False)
+    x0, y0, x1, y1 = result["record"]["character"]["bbox"]
+    assert x1 < 760, "the bubble (right of x = 760) is not part of the robot"
+    assert len(result["record"]["candidates"]) >= 2

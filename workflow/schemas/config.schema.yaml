@@ -114,7 +114,7 @@ properties:
         minimum: 0
         maximum: 0.3
         description: Pieces closer than this (fraction of the character's size) are one character.
-        default: 0.03
+        default: 0.01
       speck_fraction:
         type: number
         minimum: 0
@@ -307,6 +307,12 @@ properties:
         exclusiveMinimum: 0
         description: Smallest part length or width, in metres; thinner bones are thickened (Box2D cannot simulate slivers).
         default: 0.02
+      min_inertia_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Each part's rotational inertia is raised to at least this fraction of the largest part's (masses and shapes unchanged), so Box2D's solver converges on skeletons with tiny tips; 0 turns it off.
+        default: 0.1
       self_collision:
         type: boolean
         description: Whether parts of one creature collide with each other (bones sharing a joint never do).
@@ -390,13 +396,8 @@ properties:
       max_speed_m_s:
         type: number
         exclusiveMinimum: 0
-        description: Any part faster than this (m/s) ends the run as an exploit.
+        description: Any point of a part faster than this (m/s; |v| + |omega| x half the part's length) ends the run as an exploit.
         default: 10.0
-      max_angular_speed_rad_s:
-        type: number
-        exclusiveMinimum: 0
-        description: Any part turning faster than this (rad/s) ends the run as an exploit.
-        default: 30.0
       max_rise_heights:
         type: number
         exclusiveMinimum: 0
