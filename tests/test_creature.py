@@ -10,7 +10,7 @@ from doodlewalk.artifacts import check_skeleton_tree, validate
 
 KINDS = ("stick", "quadruped", "twelve", "blob")
 NO_RULES = {"evolution": {"max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9,
-                          "max_angular_speed_rad_s": 1e9, "flip_limit_rad": 1e9, "max_rise_heights": 1e9}}
+                          "flip_limit_rad": 1e9, "max_rise_heights": 1e9}}
 
 
 def skeleton(kind):
@@ -151,7 +151,6 @@ def test_a_joint_resting_at_its_limit_is_not_jitter():
 
 @pytest.mark.parametrize("key, value, expected", [
     ("max_speed_m_s", 0.05, "speed"),
-    ("max_angular_speed_rad_s", 0.2, "speed"),
     ("max_rise_heights", -1.0, "height"),
 ])
 def test_implausible_motion_fails(key, value, expected):
@@ -229,7 +228,7 @@ def test_parts_as_wide_as_long_build_valid_polygons(length_px, width_px):
 def test_pooled_individuals_score_as_in_lock_step(kind):
     """Starting genomes whenever a place in the batch frees up changes no result."""
     plan = creature.plan_creature(skeleton(kind))
-    settings = {"evolution": {"clock_hz": 1.0, "control_every": 2, "check_every": 4, "max_speed_m_s": 0.4}}
+    settings = {"evolution": {"clock_hz": 1.0, "control_every": 2, "check_every": 4, "max_speed_m_s": 0.8}}
     batch = genomes(plan, 12, seed=2, scale=0.5, settings=settings)
     together = creature.evaluate(plan, batch, settings, 2.0)
     order = iter([7, 3, 11, 0, 1, 2, 4, 5, 6, 8, 9, 10])
@@ -241,3 +240,58 @@ def test_pooled_individuals_score_as_in_lock_step(kind):
     partial, _ = creature.simulate(plan, batch, settings, 2.0, take=lambda: next(first, None), pool_size=1)
     assert np.array_equal(np.flatnonzero(partial.steps >= 0), [1, 5])
     assert partial.fitness[5] == together.fitness[5]
+
+
+def tiny_tip_skeleton():
+    """A body as the pipeline gives them: a heavy torso (root, 26 cm wide), two legs and an arm
+    ending in a 2.3 cm hand and a 3.6 cm x 2 cm finger (about 1:50 of the torso's mass)."""
+    points = [(500, 400), (500, 520), (440, 700), (430, 880), (560, 700), (570, 880),
+              (640, 470), (715, 500), (738, 502), (774, 505)]  # mm
+    edges = [(0, 1), (1, 2), (2, 3), (1, 4), (4, 5), (0, 6), (6, 7), (7, 8), (8, 9)]
+    widths = [260, 80, 60, 80, 60, 70, 50, 22, 20]
+    return creature.skeleton_from_points("tiny_tip", points, edges, 0, widths, 1.0, height_px=1000.0)
+
+
+def test_tiny_tip_holds_still_with_motors_holding():
+    plan = creature.plan_creature(tiny_tip_skeleton())
+    assert plan.lengths[-1] == pytest.approx(0.036, abs=1e-3) and plan.widths[-1] == pytest.approx(0.02)
+    assert plan.masses[-1] < plan.masses[plan.root] / 40
+    zero = np.zeros((1, creature.network_layout(plan).n_weights))
+    evaluation, rec = creature.simulate(plan, zero, {"evolution": {"seconds": 5.0}}, stop_on_early_end=False,
+                                        record_every=1)
+    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+    # Motors holding still: no part turns fast (without the inertia floor the finger reaches 20 rad/s).
+    omega = np.abs(np.diff(rec["angles"][:, 0], axis=0)) * 60
+    assert omega.max() < 5.0
+
+
+def test_tiny_tip_random_genomes_do_not_end_as_exploits():
+    plan = creature.plan_creature(tiny_tip_skeleton())
+    evaluation = creature.evaluate(plan, genomes(plan, 20), {"evolution": {"seconds": 5.0}})
+    causes = [creature.CAUSES[c] for c in evaluation.cause]
+    assert causes.count("speed") <= 2
+    # Without the inertia floor, the solver's chatter ends most of them as jitter.
+    assert causes.count("jitter") <= 5
+
+
+def test_speed_rule_is_the_speed_of_a_part_point():
+    # A part turning at omega moves its ends at omega * length / 2: with max_speed below that, a
+    # limb swinging at the motors' full speed ends the run by speed, though its centre is slow.
+    plan = creature.plan_creature(skeleton("quadruped"))
+    fastest_tip = float(creature.DEFAULT_PHYSICS["motor_max_speed_rad_s"]) * float(plan.lengths.max()) / 2
+    settings = {"evolution": {**NO_RULES["evolution"], "max_speed_m_s": 0.5 * fastest_tip}}
+    causes, _ = rule_of(plan, settings, scale=3.0)
+    assert "speed" in causes
+    slack = {"evolution": {**NO_RULES["evolution"], "max_speed_m_s": 10.0}}
+    causes, _ = rule_of(plan, slack, scale=3.0)
+    assert "speed" not in causes
+
+
+def test_inertia_floor_keeps_masses_and_bounds_inertia_ratio():
+    plan = creature.plan_creature(tiny_tip_skeleton())
+    free = creature.build_world(plan, {"min_inertia_fraction": 0.0})
+    floored = creature.build_world(plan)
+    assert [b.mass for b in floored.bodies] == pytest.approx([b.mass for b in free.bodies])
+    inertias = np.array([b.inertia for b in floored.bodies])
+    assert inertias.min() >= 0.1 * inertias.max() * (1 - 1e-6)  # Box2D stores float32
+    assert np.array([b.inertia for b in free.bodies]).min() < 0.01 * inertias.max()

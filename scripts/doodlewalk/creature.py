@@ -8,6 +8,13 @@ Body
     is exactly as long as the bone (joint to joint, in metres = pixels / pixels_per_metre)
     and as wide as the drawing is there (the bone's ``width``), with rounded ends. Lengths and
     widths below ``physics.min_part_m`` are raised to it (Box2D cannot simulate slivers).
+    Every part keeps its mass (area x density), but its rotational inertia is raised to at
+    least ``physics.min_inertia_fraction`` times the largest part's: pipeline skeletons have
+    16-30 bones with tips of 3 cm x 2 cm on a torso of 25 cm, inertias 1000:1 apart, and
+    Box2D's iterative solver does not converge on such a jointed tree (its manual asks for
+    mass ratios under ~10:1): a tip then spins at 50-100 rad/s while every motor holds
+    still. The floor bounds the ratio at 10:1 without changing the shapes, masses, contacts
+    or the cost of a step (more solver iterations also converge, but cost Box2D time).
     Density, friction and restitution come from ``physics``. The image's y axis points down;
     the world's points up, so y is flipped. The creature starts as drawn, its lowest point
     touching the flat ground (y = 0), its centre of mass at x = 0, under gravity, stepped
@@ -64,9 +71,11 @@ Early ends (checked after every step)
       extreme angle, so the wobble of a joint resting at its limit does not count) adds
       1 to a counter that decays with a time constant of 1 s; more than
       ``max_direction_changes_per_s`` ends the run.
-    * ``speed``: a part moves implausibly fast: the root faster than ``max_speed_m_s``, any
-      part turning faster than ``max_angular_speed_rad_s`` (both every step), or any part
-      faster than ``max_speed_m_s`` (read from Box2D every ``check_every`` steps).
+    * ``speed``: a point of a part moves faster than ``max_speed_m_s``. A part's fastest
+      point moves at ``|v| + |omega| * length / 2``: checked every step for the root's
+      ``|v|`` and every part's ``|omega| * length / 2`` (from the angles), and in full
+      (read from Box2D) every ``check_every`` steps. A speed, not a raw angular-speed limit,
+      so that a 3 cm part turning at 60 rad/s (its tip at 1 m/s) is motion, not an exploit.
     * ``height``: the root rose more than ``max_rise_heights`` times the creature's drawn
       height above where it started.
     A ``jitter`` run scores like a ``flip`` (fitness at the end times the fraction of time it
@@ -129,6 +138,7 @@ DEFAULT_PHYSICS: dict[str, Any] = {
     "ground_friction": 0.8,
     "restitution": 0.0,
     "min_part_m": 0.02,
+    "min_inertia_fraction": 0.1,
     "self_collision": False,
     "joint_range_rad": 0.5,
     "motor_max_speed_rad_s": 2.0,
@@ -149,7 +159,6 @@ DEFAULT_EVOLUTION: dict[str, Any] = {
     "max_direction_changes_per_s": 10.0,
     "direction_hysteresis_rad": 0.05,
     "max_speed_m_s": 10.0,
-    "max_angular_speed_rad_s": 30.0,
     "max_rise_heights": 1.0,
     "check_every": 15,
     "failure_score": 0.0,
@@ -424,6 +433,19 @@ class Blueprint:
         self.children = [int(c) for c in plan.joint_child]
         self.joint_defs: list = []
         self._physics = physics
+        # Rotational inertia floor (see the module docstring, Body): Box2D's solver does not
+        # converge on a tree of parts whose inertias differ by 1000:1, and a tiny part jointed
+        # to a heavy one then spins at 50-100 rad/s with its motors holding still.
+        self._inertia_floor = None
+        fraction = float(physics["min_inertia_fraction"])
+        if fraction > 0 and plan.n_bones > 1:
+            probe = Box2D.b2World(gravity=self.gravity, doSleep=False)
+            parts = [_CREATE_BODY(probe, d) for d in self.body_defs]
+            deque(map(_CREATE_FIXTURE, parts, self.fixture_defs), maxlen=0)
+            inertias = [part.massData.I for part in parts]  # about the body origin, its centre
+            floor = fraction * max(inertias)
+            if min(inertias) < floor:
+                self._inertia_floor = floor
 
     def build(self) -> Built:
         """A fresh world with the ground and the creature as drawn."""
@@ -431,6 +453,12 @@ class Blueprint:
         _CREATE_FIXTURE(_CREATE_BODY(world, self.ground_def), self.ground_fixture)
         bodies = [_CREATE_BODY(world, d) for d in self.body_defs]
         deque(map(_CREATE_FIXTURE, bodies, self.fixture_defs), maxlen=0)
+        if self._inertia_floor is not None:
+            for body in bodies:
+                data = body.massData
+                if data.I < self._inertia_floor:
+                    data.I = self._inertia_floor
+                    body.massData = data
         if not self.joint_defs and self.children:
             physics = self._physics
             weight = sum(body.mass for body in bodies) * float(physics["gravity_m_s2"])
@@ -540,7 +568,10 @@ def simulate(
     clock = float(evolution["clock_hz"])
     max_speed = float(evolution["max_speed_m_s"])
     max_speed2 = max_speed * max_speed
-    max_turn = float(evolution["max_angular_speed_rad_s"]) * dt  # per step
+    # A part's fastest point moves at |v| + |omega| * (half its length): the rotation's share,
+    # checked every step from the angles, is |turn per step| * half length against max_speed * dt.
+    half_lengths = 0.5 * plan.lengths
+    max_tip_step = max_speed * dt
     n_b, n_j, root = plan.n_bones, plan.n_joints, plan.root
     max_rise = float(evolution["max_rise_heights"]) * plan.height_m
     flip_limit = math.inf if plan.is_blob else float(evolution["flip_limit_rad"])
@@ -688,14 +719,15 @@ def simulate(
             np.multiply(vx, vx, out=speed2)
             speed2 += vy * vy
             np.abs(turn, out=turn)
-            fast = (speed2 > max_speed2) | (turn.max(axis=1) > max_turn)
+            turn *= half_lengths
+            fast = (speed2 > max_speed2) | (turn.max(axis=1) > max_tip_step)
             if aligned:
                 if k % check_every == 0:
-                    fast |= _max_body_speed(builts, ids) > max_speed
+                    fast |= _max_body_speed(builts, ids, half_lengths) > max_speed
             else:
                 full = np.flatnonzero(age % check_every == 0)
                 if len(full):
-                    fast[full] |= _max_body_speed(builts, ids[full]) > max_speed
+                    fast[full] |= _max_body_speed(builts, ids[full], half_lengths) > max_speed
             flipped = np.abs(features[:, n_j]) > flip_limit
             high = inputs[:, c_rise] > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
@@ -840,13 +872,15 @@ def _body_positions(builts: list[Built], members, n_b: int) -> np.ndarray:
     return np.stack([x, y], axis=1).reshape(len(members), n_b, 2)
 
 
-def _max_body_speed(builts: list[Built], members) -> np.ndarray:
-    """Fastest part's linear speed (m/s) of each listed individual."""
+def _max_body_speed(builts: list[Built], members, half_lengths: np.ndarray) -> np.ndarray:
+    """Speed (m/s) of each listed individual's fastest part point: max over parts of |v| + |omega| * half length."""
     members = list(members)
-    vectors = [_BODY_VELOCITY(b) for i in members for b in builts[i].bodies]
+    bodies = [b for i in members for b in builts[i].bodies]
+    vectors = list(map(_BODY_VELOCITY, bodies))
     x = np.fromiter(map(_VEC_X, vectors), float, len(vectors))
     y = np.fromiter(map(_VEC_Y, vectors), float, len(vectors))
-    return np.hypot(x, y).reshape(len(members), -1).max(axis=1)
+    omega = np.abs(np.fromiter(map(_BODY_OMEGA, bodies), float, len(bodies))).reshape(len(members), -1)
+    return (np.hypot(x, y).reshape(len(members), -1) + omega * half_lengths).max(axis=1)
 
 
 def evaluate(plan: Plan, genomes: np.ndarray, settings: Mapping[str, Any] | None = None,

@@ -396,7 +396,7 @@ properties:
       max_speed_m_s:
         type: number
         exclusiveMinimum: 0
-        description: Any point of a part faster than this (m/s; |v| + |omega| x half the part's length) ends the run as an exploit.
+        description: Any point of a part faster than this (m/s; its speed plus its angular speed x half its length) ends the run as an exploit.
         default: 10.0
       max_rise_heights:
         type: number
