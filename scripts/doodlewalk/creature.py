@@ -73,8 +73,8 @@ Early ends (checked after every step)
       ``max_direction_changes_per_s`` ends the run.
     * ``speed``: a point of a part moves faster than ``max_speed_m_s``. A part's fastest
       point moves at ``|v| + |omega| * length / 2``: checked every step for the root's
-      ``|v|`` and every part's ``|omega| * length / 2`` (from the angles), and in full
-      (read from Box2D) every ``check_every`` steps. A speed, not a raw angular-speed limit,
+      ``|v|`` and every part's ``|omega| * length / 2`` (omega from the angles' differences),
+      and in full (every part's ``v`` read from Box2D) every ``check_every`` steps. A speed, not a raw angular-speed limit,
       so that a 3 cm part turning at 60 rad/s (its tip at 1 m/s) is motion, not an exploit.
     * ``height``: the root rose more than ``max_rise_heights`` times the creature's drawn
       height above where it started.
@@ -721,13 +721,14 @@ def simulate(
             np.abs(turn, out=turn)
             turn *= half_lengths
             fast = (speed2 > max_speed2) | (turn.max(axis=1) > max_tip_step)
+            # `turn` is now |omega| * dt * half length per part (angles are exact symplectic Euler).
             if aligned:
                 if k % check_every == 0:
-                    fast |= _max_body_speed(builts, ids, half_lengths) > max_speed
+                    fast |= _max_body_speed(builts, ids, turn, dt) > max_tip_step
             else:
                 full = np.flatnonzero(age % check_every == 0)
                 if len(full):
-                    fast[full] |= _max_body_speed(builts, ids[full], half_lengths) > max_speed
+                    fast[full] |= _max_body_speed(builts, ids[full], turn[full], dt) > max_tip_step
             flipped = np.abs(features[:, n_j]) > flip_limit
             high = inputs[:, c_rise] > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
@@ -872,15 +873,17 @@ def _body_positions(builts: list[Built], members, n_b: int) -> np.ndarray:
     return np.stack([x, y], axis=1).reshape(len(members), n_b, 2)
 
 
-def _max_body_speed(builts: list[Built], members, half_lengths: np.ndarray) -> np.ndarray:
-    """Speed (m/s) of each listed individual's fastest part point: max over parts of |v| + |omega| * half length."""
+def _max_body_speed(builts: list[Built], members, tip_turn: np.ndarray, dt: float) -> np.ndarray:
+    """Per listed individual, the largest over its parts of (|v| * dt + ``tip_turn``) (m per step).
+
+    ``tip_turn`` (len(members), B) is each part's |omega| * dt * half its length, so the result
+    is its fastest point's speed times dt (``|v| + |omega| * length / 2``, see ``speed``).
+    """
     members = list(members)
-    bodies = [b for i in members for b in builts[i].bodies]
-    vectors = list(map(_BODY_VELOCITY, bodies))
+    vectors = [_BODY_VELOCITY(b) for i in members for b in builts[i].bodies]
     x = np.fromiter(map(_VEC_X, vectors), float, len(vectors))
     y = np.fromiter(map(_VEC_Y, vectors), float, len(vectors))
-    omega = np.abs(np.fromiter(map(_BODY_OMEGA, bodies), float, len(bodies))).reshape(len(members), -1)
-    return (np.hypot(x, y).reshape(len(members), -1) + omega * half_lengths).max(axis=1)
+    return (np.hypot(x, y).reshape(len(members), -1) * dt + tip_turn).max(axis=1)
 
 
 def evaluate(plan: Plan, genomes: np.ndarray, settings: Mapping[str, Any] | None = None,
