@@ -602,6 +602,18 @@ def contract_short_edges(graph: Graph, max_length: float, junctions_only: bool =
                 graph.edges[f] = None
 
 
+def _root_finder(parent: list[int]):
+    """``find`` for a union-find forest stored in ``parent`` (path halving); union by ``parent[ra] = rb``."""
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    return find
+
+
 def cut_cycles(graph: Graph) -> None:
     """Make the graph a forest: keep a maximum spanning tree by median thickness.
 
@@ -621,12 +633,7 @@ def cut_cycles(graph: Graph) -> None:
         order.append((-bucket, _path_length(path), e))
     order.sort()
     parent = list(range(len(graph.nodes)))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
+    find = _root_finder(parent)
 
     for _, _, e in order:
         a, b, path = graph.edges[e]
@@ -800,12 +807,7 @@ def largest_tree(graph: Graph) -> None:
     if not live:
         return
     parent = list(range(len(graph.nodes)))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
+    find = _root_finder(parent)
 
     for e in live:
         a, b, _ = graph.edges[e]
