@@ -12,17 +12,28 @@ The genome NPZ holds, in this order: ``weights`` (the best genome found, float64
 used), ``drawing``, ``seed``, ``optimizer``, per generation ``best_fitness``, ``mean_fitness``,
 ``median_fitness`` (m) and ``early_ends`` (generations x causes, counts) with
 ``early_end_causes`` (the cause names), ``best_generation``, ``best_distance_m`` (signed),
-``body_length_m``, and last ``wall_time_s``. The file is written deterministically (stored
-zip members with a fixed timestamp), so two runs with the same inputs give byte-identical
-members except ``wall_time_s``.
+and ``body_length_m``. The file is written deterministically (stored zip members with a
+fixed timestamp) and holds no wall time (that is in the log and Snakemake's benchmark file), so
+the same inputs give the same bytes.
+
+**Checkpoints.** After every generation the whole state of the evolution (the optimizer with
+its random generator, the per-generation history, the best genome so far) is written
+atomically to ``evolution.checkpoint.npz`` beside the genome (not a Snakemake output). A job
+that is killed or pre-empted resumes from it at its next start and loses at most the
+generation it was in; since every generation's fitness depends only on its genomes, the
+resumed genome is byte-identical to an uninterrupted one. The checkpoint carries a key (a
+hash of the skeleton, the full settings, the seed and this stage's code): one written for
+other inputs is ignored and replaced. It is deleted once the genome is written.
 """
 
 
 import argparse
+import hashlib
 import io
 import json
 import math
 import multiprocessing
+import pickle
 import sys
 import time
 import zipfile
@@ -231,25 +242,104 @@ class PopulationEvaluator:
 # --------------------------------------------------------------------------------------
 
 
+CHECKPOINT_NAME = "evolution.checkpoint.npz"
+"""File name of an evolution's checkpoint, beside its genome."""
+
+CHECKPOINT_KEYS = ("key", "generations_done", "best_fitness", "mean_fitness", "median_fitness", "early_ends",
+                   "best_weights", "best_so_far", "best_distance_m", "best_generation", "optimizer_state")
+
+
+def checkpoint_path(genome_path: str | Path) -> Path:
+    """Where the checkpoint of the evolution writing ``genome_path`` lives (the same folder)."""
+    return Path(genome_path).with_name(CHECKPOINT_NAME)
+
+
+def checkpoint_key(skeleton: Mapping[str, Any], settings: Mapping[str, Any], seed: int) -> str:
+    """A hash of everything an evolution's result depends on: skeleton, full settings, seed and code.
+
+    The code is this script and the creature module (a checkpoint written by other code is stale);
+    the script is read from ``scripts/`` (under Snakemake's ``script:`` this module runs from a
+    copy with a job-specific preamble).
+    """
+    digest = hashlib.sha256()
+    digest.update(json.dumps(skeleton, sort_keys=True, allow_nan=False).encode("utf-8"))
+    digest.update(creature.settings_json(creature.full_settings(settings)).encode("utf-8"))
+    digest.update(str(int(seed)).encode("ascii"))
+    scripts = Path(creature.__file__).resolve().parents[1]
+    for module in (scripts / "evolve_controller.py", scripts / "doodlewalk" / "creature.py"):
+        digest.update(module.read_bytes())
+    return digest.hexdigest()
+
+
+def save_checkpoint(path: str | Path, state: Mapping[str, Any]) -> None:
+    """Write an evolution's state atomically (``state`` has :data:`CHECKPOINT_KEYS`; the optimizer as bytes)."""
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(npz_bytes(state, CHECKPOINT_KEYS))
+
+
+def load_checkpoint(path: str | Path, key: str, generations: int,
+                    log: Callable[[str], None] | None = None) -> dict[str, Any] | None:
+    """The state saved at ``path`` when it exists, is readable and was written for ``key``; else None.
+
+    A missing file is the normal case; an unreadable or stale one is reported through ``log`` and
+    ignored (the evolution starts again). The optimizer is unpickled: the file is this stage's own,
+    in the user's results folder, and its key must match before it is read.
+    """
+    path = Path(path)
+    if not path.exists():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            state = {name: data[name] for name in data.files}
+        if str(state["key"]) != key:
+            if log is not None:
+                log(f"ignoring {path}: written for other inputs, settings, seed or code")
+            return None
+        done = int(state["generations_done"])
+        if not 0 < done <= generations or len(state["best_fitness"]) != generations:
+            raise ValueError(f"{done} generations done of {len(state['best_fitness'])}, expected {generations}")
+        state["optimizer"] = pickle.loads(state.pop("optimizer_state").tobytes())
+        return state
+    except Exception as error:  # a damaged checkpoint costs the work it held, never the run
+        if log is not None:
+            log(f"ignoring {path}: unreadable checkpoint ({type(error).__name__}: {error})")
+        return None
+
+
 def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed: int, processes: int = 1,
-           log: Callable[[str], None] | None = None, pool_fraction: float | None = None) -> dict[str, Any]:
+           log: Callable[[str], None] | None = None, pool_fraction: float | None = None,
+           checkpoint: str | Path | None = None) -> dict[str, Any]:
     """Evolve a controller for ``skeleton``; return the genome file's content (see the module docstring).
 
-    The same skeleton, settings and seed give the same result (except ``wall_time_s``),
-    whatever ``processes``.
+    The same skeleton, settings and seed give the same result, whatever ``processes``. With
+    ``checkpoint`` (a path), the state is saved there after every generation and a valid saved
+    state is resumed from; the result is the same as without.
     """
     started = time.perf_counter()
     settings = creature.full_settings(settings)
     evolution = settings["evolution"]
     plan = creature.plan_creature(skeleton, settings["physics"])
     layout = creature.network_layout(plan, evolution)
-    optimizer = make_optimizer(evolution["optimizer"], layout.n_weights, evolution, int(seed))
     generations = int(evolution["generations"])
-    best, mean, median = np.zeros(generations), np.zeros(generations), np.zeros(generations)
-    ends = np.zeros((generations, len(creature.CAUSES)), dtype=np.int64)
-    best_weights, best_fitness, best_distance, best_generation = np.zeros(layout.n_weights), -np.inf, 0.0, -1
+    key = checkpoint_key(skeleton, settings, seed) if checkpoint is not None else ""
+    saved = load_checkpoint(checkpoint, key, generations, log) if checkpoint is not None else None
+    if saved is None:
+        optimizer = make_optimizer(evolution["optimizer"], layout.n_weights, evolution, int(seed))
+        best, mean, median = np.zeros(generations), np.zeros(generations), np.zeros(generations)
+        ends = np.zeros((generations, len(creature.CAUSES)), dtype=np.int64)
+        best_weights, best_fitness, best_distance, best_generation = np.zeros(layout.n_weights), -np.inf, 0.0, -1
+        first = 0
+    else:
+        optimizer = saved["optimizer"]
+        best, mean, median = saved["best_fitness"], saved["mean_fitness"], saved["median_fitness"]
+        ends = saved["early_ends"]
+        best_weights, best_fitness = saved["best_weights"], float(saved["best_so_far"])
+        best_distance, best_generation = float(saved["best_distance_m"]), int(saved["best_generation"])
+        first = int(saved["generations_done"])
+        if log is not None:
+            log(f"resuming from {checkpoint} after generation {first}/{generations}")
     with PopulationEvaluator(plan, settings, processes, pool_fraction) as evaluate_population:
-        for g in range(generations):
+        for g in range(first, generations):
             genomes = optimizer.ask()
             result = evaluate_population(genomes)
             optimizer.tell(genomes, result.fitness)
@@ -260,6 +350,13 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
             if fitness[i] > best_fitness:
                 best_weights, best_fitness = genomes[i].copy(), float(fitness[i])
                 best_distance, best_generation = float(result.distance[i]), g
+            if checkpoint is not None and g + 1 < generations:
+                save_checkpoint(checkpoint, {
+                    "key": key, "generations_done": np.int64(g + 1), "best_fitness": best,
+                    "mean_fitness": mean, "median_fitness": median, "early_ends": ends,
+                    "best_weights": best_weights, "best_so_far": np.float64(best_fitness),
+                    "best_distance_m": np.float64(best_distance), "best_generation": np.int64(best_generation),
+                    "optimizer_state": np.frombuffer(pickle.dumps(optimizer, protocol=5), dtype=np.uint8)})
             if log is not None:
                 counts = " ".join(f"{name}={ends[g, c]}" for c, name in enumerate(creature.CAUSES))
                 log(f"generation {g + 1}/{generations} best {best[g]:.4f} m mean {mean[g]:.4f} m "
@@ -280,13 +377,12 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         "best_generation": np.int64(best_generation),
         "best_distance_m": np.float64(best_distance),
         "body_length_m": np.float64(plan.body_length_m),
-        "wall_time_s": np.float64(time.perf_counter() - started),
     }
 
 
 GENOME_KEYS = ("weights", "layout", "settings", "drawing", "seed", "optimizer", "best_fitness", "mean_fitness",
                "median_fitness", "early_ends", "early_end_causes", "best_generation", "best_distance_m",
-               "body_length_m", "wall_time_s")
+               "body_length_m")
 
 
 def npz_bytes(arrays: Mapping[str, Any], keys: Sequence[str] = GENOME_KEYS) -> bytes:
@@ -326,19 +422,28 @@ def read_genome(path: str | Path) -> dict[str, Any]:
 
 
 def evolve_file(skeleton_path: str | Path, genome_path: str | Path, settings: Mapping[str, Any] | None, seed: int,
-                processes: int, log_path: str | Path | None = None) -> dict[str, Any]:
-    """Read a skeleton, evolve, write the genome; log one line per generation (to a file or stderr)."""
+                processes: int, log_path: str | Path | None = None, resume: bool = True) -> dict[str, Any]:
+    """Read a skeleton, evolve, write the genome; log one line per generation (to a file or stderr).
+
+    With ``resume`` (the default) the evolution checkpoints beside the genome after every
+    generation and resumes from a valid checkpoint there (see the module docstring).
+    """
     skeleton = read_skeleton(skeleton_path)
-    handle = open(log_path, "w", encoding="utf-8") if log_path else None
+    # Appended, so a resumed job's log keeps the lines of the run that was killed.
+    handle = open(log_path, "a", encoding="utf-8") if log_path else None
 
     def log(line: str) -> None:
         print(line, file=handle or sys.stderr, flush=True)
 
     try:
+        started = time.perf_counter()
         log(f"evolving {skeleton_path} seed {seed} on {processes} process(es)")
-        genome = evolve(skeleton, settings, seed, processes, log)
+        checkpoint = checkpoint_path(genome_path) if resume else None
+        genome = evolve(skeleton, settings, seed, processes, log, checkpoint=checkpoint)
         write_genome(genome_path, genome)
-        log(f"wrote {genome_path} in {float(genome['wall_time_s']):.1f} s")
+        if checkpoint is not None:
+            checkpoint.unlink(missing_ok=True)
+        log(f"wrote {genome_path} in {time.perf_counter() - started:.1f} s (this run)")
         return genome
     finally:
         if handle:
@@ -362,6 +467,8 @@ def main(argv: Sequence[str]) -> None:
     parser.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                         help="override one setting, e.g. evolution.generations=5 (value parsed as YAML)")
     parser.add_argument("--log", help="log file (default: stderr)")
+    parser.add_argument("--no-resume", action="store_true",
+                        help="neither read nor write the checkpoint beside the genome")
     args = parser.parse_args(argv)
     import yaml
 
@@ -377,7 +484,7 @@ def main(argv: Sequence[str]) -> None:
         if section not in settings or not key:
             parser.error(f"--set {item}: expected physics.KEY=VALUE or evolution.KEY=VALUE")
         settings[section][key] = yaml.safe_load(value)
-    evolve_file(args.skeleton, args.genome, settings, args.seed, args.threads, args.log)
+    evolve_file(args.skeleton, args.genome, settings, args.seed, args.threads, args.log, resume=not args.no_resume)
 
 
 if "snakemake" in globals():

@@ -59,16 +59,13 @@ def members(path):
         return {info.filename: archive.read(info) for info in archive.infolist()}
 
 
-def test_same_inputs_give_the_same_bytes_except_wall_time(tmp_path, skeleton_file):
+def test_same_inputs_give_the_same_bytes(tmp_path, skeleton_file):
     a, b, c = tmp_path / "a.npz", tmp_path / "b.npz", tmp_path / "c.npz"
     ec.evolve_file(skeleton_file, a, TINY, 4, 1, tmp_path / "a.log")
     ec.evolve_file(skeleton_file, b, TINY, 4, 1, tmp_path / "b.log")
     ec.evolve_file(skeleton_file, c, TINY, 4, 2, tmp_path / "c.log")  # two processes
-    ma, mb, mc = members(a), members(b), members(c)
-    assert list(ma) == [f"{key}.npy" for key in ec.GENOME_KEYS]
-    for name in ma:
-        if name != "wall_time_s.npy":
-            assert ma[name] == mb[name] == mc[name], name
+    assert list(members(a)) == [f"{key}.npy" for key in ec.GENOME_KEYS]
+    assert a.read_bytes() == b.read_bytes() == c.read_bytes(), "the genome holds no wall time"
     log = (tmp_path / "a.log").read_text().splitlines()
     assert sum(line.startswith("generation ") for line in log) == 2
 

@@ -58,11 +58,12 @@ def main(argv):
         for skeleton in skeletons:
             best_of_seeds, runs = [], []
             for seed in args.seeds:
+                one = time.perf_counter()
                 genome = ec.evolve(skeleton, settings, seed, args.threads)
                 runs.append(np.maximum.accumulate(genome["best_fitness"]))
                 best_of_seeds.append(abs(float(genome["best_distance_m"])) / float(genome["body_length_m"]))
                 print(f"  {name} {skeleton['drawing']} seed {seed}: best {runs[-1][-1]:.3f} m "
-                      f"({best_of_seeds[-1]:.2f} body lengths) in {float(genome['wall_time_s']):.1f} s", flush=True)
+                      f"({best_of_seeds[-1]:.2f} body lengths) in {time.perf_counter() - one:.1f} s", flush=True)
             curves[name][skeleton["drawing"]] = runs
             moved[name].append(max(best_of_seeds) >= 1.0)
         times[name] = time.perf_counter() - started
