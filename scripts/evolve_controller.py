@@ -43,7 +43,7 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 
 from doodlewalk import creature
-from doodlewalk.artifacts import atomic_path, read_skeleton
+from doodlewalk.artifacts import atomic_path, read_skeleton, remove_partial
 
 # --------------------------------------------------------------------------------------
 # Optimizers: one ask/tell interface over whole populations
@@ -443,6 +443,7 @@ def evolve_file(skeleton_path: str | Path, genome_path: str | Path, settings: Ma
         write_genome(genome_path, genome)
         if checkpoint is not None:
             checkpoint.unlink(missing_ok=True)
+            remove_partial(checkpoint)
         log(f"wrote {genome_path} in {time.perf_counter() - started:.1f} s (this run)")
         return genome
     finally:

@@ -49,6 +49,18 @@ class RefusedDrawing(ValueError):
     """A photo that decodes but holds no character doodlewalk can animate."""
 
 
+LOOKALIKE_SCORE = 0.8
+LOOKALIKE_LIMIT = 6
+"""A page where at least LOOKALIKE_LIMIT shapes score within LOOKALIKE_SCORE of the best has no
+character that stands out (a page of handwriting: every word is a candidate of about the same
+size); two or three characters of a size are still accepted (the first is taken, the others
+recorded)."""
+
+DARK_PAGE_LEVEL = 25
+"""A photo (without alpha) whose median brightness (the brightest channel, 0-255) is below this
+shows no paper: a black page, a lens cap, a photo taken in the dark."""
+
+
 @dataclass(frozen=True)
 class ExtractionSettings:
     """Settings of the extraction stage (config section ``extraction``).
@@ -509,6 +521,12 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
         silhouette = silhouette_from_alpha(alpha, (rows, cols))
         stats["source"] = "alpha"
     else:
+        brightness = round(255 * float(np.median(work.max(axis=2))))
+        if brightness < DARK_PAGE_LEVEL:
+            raise RefusedDrawing(
+                f"no paper found: the photo is dark all over (median brightness {brightness} of 255); "
+                "photograph the drawing on light paper in good light"
+            )
         strength = ink_strength(work, max(3, round(settings.paper_window * long_side)))
         strength = cv2.GaussianBlur(strength, (0, 0), 0.7)
         mean, sigma = background_gaussian(strength)
@@ -578,6 +596,12 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
     candidates = score_candidates(groups, count, silhouette)
     if not candidates or candidates[0].score <= 0:
         raise RefusedDrawing("no clear character: every shape found runs along the photo's border")
+    lookalikes = sum(c.score >= LOOKALIKE_SCORE * candidates[0].score for c in candidates)
+    if lookalikes >= LOOKALIKE_LIMIT:
+        raise RefusedDrawing(
+            f"no clear character: {lookalikes} shapes of about the same size and none stands out "
+            "(a page of writing?); photograph one drawing at a time"
+        )
     chosen = groups == candidates[0].label
     filled = fill_enclosed(chosen, 0)
     return {"silhouette": filled, "candidates": candidates, "stats": stats, "working_shape": (rows, cols)}
