@@ -678,7 +678,7 @@ def make_sprite(
     if crop.shape[1] != width or crop.shape[0] != height:
         shrink = crop.shape[1] > width
         crop = cv2.resize(crop, (width, height), interpolation=cv2.INTER_AREA if shrink else cv2.INTER_LINEAR)
-    colour = np.ascontiguousarray(crop)
+    colour = np.array(crop, order="C", copy=True)  # the crop may be the decoded photo itself, read-only
     inside = alpha > 0
     rim = cv2.dilate(inside.astype(np.uint8), disk(rim_px)).astype(bool)
     edge = rim & ~inside

@@ -207,3 +207,13 @@ def test_a_speech_bubble_beside_the_character_is_another_candidate(shared_drawin
     x0, y0, x1, y1 = result["record"]["character"]["bbox"]
     assert x1 < 760, "the bubble (right of x = 760) is not part of the robot"
     assert len(result["record"]["candidates"]) >= 2
+
+
+def test_sprite_of_a_character_filling_the_whole_photo():
+    """Regression: the sprite's crop was the (read-only) decoded photo itself when the box was the image."""
+    rgb = np.full((60, 80, 3), 200, np.uint8)
+    rgb.setflags(write=False)
+    mask = np.zeros((60, 80), bool)
+    mask[5:55, 5:75] = True
+    sprite = ed.make_sprite(rgb, mask, (0, 0, 80, 60))
+    assert sprite.shape == (60, 80, 4) and sprite[30, 40, 3] == 255 and sprite[0, 0, 3] == 0
