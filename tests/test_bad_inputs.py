@@ -1,0 +1,235 @@
+"""A stranger's uploads, run through the workflow: bad, hostile and valid-but-unusual inputs.
+
+One Snakemake run (``-j2``, a tiny evolution) gets every bad photo of
+``bad_inputs.py`` beside two good corpus drawings, variants of a good drawing
+saved in unusual but valid ways, drawings with awkward file names, a limbless
+blob and a symbolic link pointing outside the drawings folder. The checks are
+generic over the stages: a refused drawing has its record and nothing else, an
+accepted one has every file the good drawing has, and after the run Snakemake
+has nothing left to do. Config errors and name clashes are dry runs of the same
+copy of the workflow.
+"""
+
+import csv
+import shutil
+
+import numpy as np
+import pytest
+import yaml
+
+import bad_inputs as bad
+from doodlewalk import artifacts
+from doodlewalk.drawings import drawing_name
+from workflow_harness import copy_corpus, fresh_copy, nothing_left_to_do, snakemake, write_config
+
+pytestmark = pytest.mark.slow
+
+# maker -> words the reason must hold (besides the file's name)
+REFUSED = {
+    bad.zero_bytes: "the file is empty",
+    bad.truncated_png: "damaged or truncated",
+    bad.truncated_jpeg: "damaged or truncated",
+    bad.text_as_png: "not an image",
+    bad.html_as_jpeg: "not an image",
+    bad.corrupt_chunk_png: "checksum",
+    bad.one_pixel: "too small",
+    bad.huge_30000: "it was not decoded",
+    bad.decompression_bomb: "it was not decoded",
+    bad.fully_transparent: "fully transparent",
+    bad.blank_white: "looks blank",
+    bad.black_page: "dark all over",
+    bad.pure_noise: "varies too much",
+    bad.handwriting: "none stands out",
+    bad.too_small: "too small to animate",
+}
+VALID_MODES = [bad.sixteen_bit, bad.grayscale, bad.palette, bad.cmyk_jpeg, bad.two_channel]
+# file name -> the drawing name it must get
+AWKWARD_NAMES = {
+    "My Drawing.png": "my_drawing",
+    "ZOÉ ÉTÉ.JPG": "zoe_ete",
+    "🐱 cat.png": "cat",
+    "🦖.png": "drawing",
+    "-rf.png": "rf",
+}
+UNUSUAL_SHAPES = [bad.blob, bad.touches_every_border, bad.two_of_a_size]
+GOOD = [bad.GOOD, bad.SECOND_GOOD]
+
+
+@pytest.fixture(scope="module")
+def bad_run(tmp_path_factory):
+    """The whole batch in one run of a fresh copy of the workflow."""
+    clone = fresh_copy(tmp_path_factory.mktemp("bad-inputs") / "doodlewalk")
+    drawings = clone / "drawings"
+    copy_corpus(GOOD, drawings)
+    sources = {}
+    for maker in [*REFUSED, *VALID_MODES, *UNUSUAL_SHAPES, *map(bad.name_variant, AWKWARD_NAMES)]:
+        filename, data = maker()
+        (drawings / filename).write_bytes(data)
+        sources[maker.__name__] = filename
+    outside = clone.parent / "private"
+    outside.mkdir()
+    shutil.copy(next(bad.CORPUS.glob(f"{bad.SECOND_GOOD}.*")), outside / "family_photo.jpg")
+    (drawings / "linked.jpg").symlink_to(outside / "family_photo.jpg")
+    config = write_config(clone, drawings)
+    result = snakemake(clone, "-j2", "--configfile", config.name)
+    assert result.returncode == 0, result.stderr[-5000:]
+    table = list(csv.DictReader((clone / "results" / "drawings.tsv").open(encoding="utf-8"), delimiter="\t"))
+    return {"clone": clone, "result": result, "sources": sources, "rows": {r["drawing"]: r for r in table},
+            "config": config}
+
+
+def folder_files(clone, name):
+    """Every file of one drawing's results folder, relative to it."""
+    folder = clone / "results" / name
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
+
+
+@pytest.mark.parametrize("maker", list(REFUSED), ids=lambda m: m.__name__)
+def test_refused_with_the_file_and_the_reason(bad_run, maker):
+    filename = bad_run["sources"][maker.__name__]
+    name = drawing_name(filename)
+    record = artifacts.read_json(bad_run["clone"] / "results" / name / "character.json")
+    assert record["status"] == "refused" and record["source"] == filename
+    assert record["reason"].startswith(f"{filename}: ") and REFUSED[maker] in record["reason"], record["reason"]
+    row = bad_run["rows"][name]
+    assert (row["source"], row["status"], row["reason"]) == (filename, "refused", record["reason"])
+    assert f"{filename}: {record['reason']}" in bad_run["result"].stderr, "the run's end repeats every refusal"
+    assert folder_files(bad_run["clone"], name) == ["character.json"], "nothing else is written for it"
+
+
+@pytest.mark.parametrize("maker", [bad.huge_30000, bad.decompression_bomb], ids=lambda m: m.__name__)
+def test_huge_images_never_reach_memory(bad_run, maker):
+    name = drawing_name(bad_run["sources"][maker.__name__])
+    with open(bad_run["clone"] / "benchmarks" / "find_character" / f"{name}.tsv", encoding="utf-8") as handle:
+        benchmark = next(csv.DictReader(handle, delimiter="\t"))
+    # 900 (or 144) megapixels decoded would take 2.7 GB (0.43 GB); the stage itself needs ~0.2 GB.
+    assert float(benchmark["max_rss"]) < 400, benchmark
+
+
+def test_every_good_drawing_finished(bad_run):
+    """Nothing is left to do: every artifact of every accepted drawing exists (later stages included)."""
+    dry = nothing_left_to_do(bad_run["clone"], "--configfile", bad_run["config"].name)
+    assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
+    for name in GOOD:
+        assert bad_run["rows"][name]["status"] == "accepted"
+        assert "skeleton.json" in folder_files(bad_run["clone"], name)
+
+
+@pytest.mark.parametrize("maker", VALID_MODES + UNUSUAL_SHAPES, ids=lambda m: m.__name__)
+def test_valid_unusual_images_are_accepted_and_finish(bad_run, maker):
+    filename = bad_run["sources"][maker.__name__]
+    name = drawing_name(filename)
+    record = artifacts.read_json(bad_run["clone"] / "results" / name / "character.json")
+    assert record["status"] == "accepted", record.get("reason")
+    assert folder_files(bad_run["clone"], name) == folder_files(bad_run["clone"], bad.GOOD)
+
+
+def test_valid_modes_find_the_same_character(bad_run):
+    """16-bit, gray, palette, CMYK and gray+alpha copies of one drawing give (nearly) one mask."""
+    masks = [artifacts.read_mask(bad_run["clone"] / "results" / drawing_name(bad_run["sources"][m.__name__])
+                                 / "mask.png") for m in VALID_MODES]
+    for mask in masks[1:]:
+        assert np.count_nonzero(mask & masks[0]) / np.count_nonzero(mask | masks[0]) > 0.97
+
+
+@pytest.mark.parametrize("filename", list(AWKWARD_NAMES))
+def test_awkward_names_become_safe_names(bad_run, filename):
+    name = AWKWARD_NAMES[filename]
+    record = artifacts.read_json(bad_run["clone"] / "results" / name / "character.json")
+    assert record["source"] == filename and record["status"] == "accepted"
+    assert bad_run["rows"][name]["source"] == filename
+    assert folder_files(bad_run["clone"], name) == folder_files(bad_run["clone"], bad.GOOD)
+
+
+def test_a_blob_with_no_limbs_bends_its_body_and_moves(bad_run):
+    """A limbless blob's skeleton is its body line cut into bones (a chain): it crawls like a worm."""
+    folder = bad_run["clone"] / "results" / "blob"
+    skeleton = artifacts.read_skeleton(folder / "skeleton.json")
+    assert len(skeleton["bones"]) > 1 and all(j["degree"] <= 2 for j in skeleton["joints"]), "a chain"
+    with np.load(folder / "seed1" / "genome.npz") as genome:
+        assert genome["best_fitness"].max() > 0 and abs(float(genome["best_distance_m"])) > 0.05
+
+
+@pytest.fixture(scope="module")
+def one_bone_run(tmp_path_factory):
+    """The blob alone, with bones allowed as long as the character: a one-bone creature, every stage."""
+    clone = fresh_copy(tmp_path_factory.mktemp("one-bone") / "doodlewalk")
+    drawings = clone / "drawings"
+    drawings.mkdir()
+    filename, data = bad.blob()
+    (drawings / filename).write_bytes(data)
+    config = write_config(clone, drawings, skeleton={"max_bone_length": 1.0})
+    result = snakemake(clone, "-j2", "--configfile", config.name)
+    assert result.returncode == 0, result.stderr[-5000:]
+    return clone, config
+
+
+def test_a_one_bone_creature_rolls_and_finishes(one_bone_run):
+    """One bone, no joint: a virtual motor against the world turns it; it evolves, moves and is exported."""
+    clone, config = one_bone_run
+    folder = clone / "results" / "blob"
+    assert len(artifacts.read_skeleton(folder / "skeleton.json")["bones"]) == 1
+    with np.load(folder / "seed1" / "genome.npz") as genome:
+        assert genome["best_fitness"].max() > 0 and abs(float(genome["best_distance_m"])) > 0.05
+    dry = nothing_left_to_do(clone, "--configfile", config.name)
+    assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
+
+
+def test_two_characters_of_a_size_take_the_first_and_record_the_other(bad_run):
+    record = artifacts.read_json(bad_run["clone"] / "results" / "two_creatures" / "character.json")
+    first, second = record["candidates"][:2]
+    assert first["chosen"] and not second["chosen"]
+    assert first["bbox"][0] < second["bbox"][0], "of equals, the first in reading order"
+    assert second["area_px"] == pytest.approx(first["area_px"], rel=0.05)
+
+
+def test_a_link_outside_the_folder_is_skipped_with_a_warning(bad_run):
+    stderr = bad_run["result"].stderr
+    assert "linked.jpg" in stderr and "outside the drawings folder" in stderr
+    assert not (bad_run["clone"] / "results" / "linked").exists()
+    assert "linked" not in bad_run["rows"]
+
+
+def test_no_temporary_or_half_written_files(bad_run):
+    results = bad_run["clone"] / "results"
+    assert not [p for p in results.rglob("*") if ".part" in p.name or p.name.endswith(".checkpoint.npz")]
+
+
+@pytest.mark.parametrize(
+    "section, key, value, words",
+    [
+        ("evolution", "population", 1, "minimum"),
+        ("extraction", "working_size", 100000, "maximum"),
+        ("physics", "self_collision", "yes", "boolean"),
+        ("evolution", "generations", 2.5, "integer"),
+        (None, "seeds", [-1], "minimum"),
+    ],
+)
+def test_a_config_value_out_of_range_or_of_the_wrong_type_names_the_key(bad_run, section, key, value, words):
+    clone = bad_run["clone"]
+    config = yaml.safe_load(bad_run["config"].read_text(encoding="utf-8"))
+    if section:
+        config.setdefault(section, {})[key] = value
+    else:
+        config[key] = value
+    path = clone / "wrong-config.yaml"
+    path.write_text(yaml.safe_dump(config), encoding="utf-8")
+    result = snakemake(clone, "-n", "--configfile", path.name)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert key in output and words in output, output[-2000:]
+
+
+def test_two_files_with_one_name_stop_the_run_naming_both(bad_run, tmp_path):
+    clone = bad_run["clone"]
+    drawings = tmp_path / "clash"
+    drawings.mkdir()
+    shutil.copy(clone / "drawings" / "My Drawing.png", drawings / "My Drawing.png")
+    shutil.copy(clone / "drawings" / "My Drawing.png", drawings / "my_drawing.jpg")
+    config = yaml.safe_load(bad_run["config"].read_text(encoding="utf-8"))
+    config["drawings"] = str(drawings)
+    path = clone / "clash-config.yaml"
+    path.write_text(yaml.safe_dump(config), encoding="utf-8")
+    result = snakemake(clone, "-n", "--configfile", path.name)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0 and "My Drawing.png" in output and "my_drawing.jpg" in output
