@@ -11,8 +11,20 @@ sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
 
 from doodlewalk.artifacts import read_json  # noqa: E402
 from doodlewalk.drawings import DrawingsError, find_drawings  # noqa: E402
+from doodlewalk.run_lock import claim_directory  # noqa: E402
 
 validate(config, "../schemas/config.schema.yaml")
+
+# A run killed with SIGKILL leaves Snakemake's directory lock behind; the main
+# process claims the directory (a flock the kernel frees when a process dies)
+# and, when no other run holds it, removes such stale locks, so the next run
+# needs no --unlock. Jobs that re-read this file on a cluster node do not.
+if workflow.is_main_process:
+    RUN_CLAIM, STALE_LOCKS = claim_directory(Path(".snakemake"))
+    if STALE_LOCKS:
+        logger.warning(
+            "removed the directory lock of a run that was killed: " + ", ".join(STALE_LOCKS)
+        )
 
 try:
     DRAWINGS, SKIPPED = find_drawings(config["drawings"], config["select"])
