@@ -20,21 +20,29 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 CORPUS = REPO / "study" / "drawings"
-# What a clone holds that the workflow runs from (study/ is the data, copied per test as needed).
-WORKFLOW_FILES = ("Snakefile", "workflow", "scripts", "config", "profiles", "pyproject.toml")
+# Used when the repository is not a git checkout: what the workflow runs from.
+WORKFLOW_FILES = ("Snakefile", "workflow", "scripts", "config", "profiles", "study", "pyproject.toml")
 TINY_EVOLUTION = {"population": 8, "generations": 3, "seconds": 2.0}
 TIMEOUT_S = 900
 
 
+def repository_files() -> list[str]:
+    """The files a fresh clone of the working tree holds (tracked, or new and not ignored), relative paths."""
+    try:
+        listing = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                                 cwd=REPO, capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return [str(p.relative_to(REPO)) for name in WORKFLOW_FILES for p in
+                ([REPO / name] if (REPO / name).is_file() else (REPO / name).rglob("*")) if p.is_file()]
+    return [name for name in listing.decode("utf-8").split("\0") if name and (REPO / name).is_file()]
+
+
 def fresh_copy(dest: Path) -> Path:
-    """A copy of the repository's workflow in ``dest`` (no results, no Snakemake state)."""
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in WORKFLOW_FILES:
-        source = REPO / name
-        if source.is_dir():
-            shutil.copytree(source, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
-        elif source.exists():
-            shutil.copy2(source, dest / name)
+    """A copy of the repository's working tree in ``dest``, as a fresh clone has it (no results, no state)."""
+    for name in repository_files():
+        target = dest / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(REPO / name, target)
     return dest
 
 
