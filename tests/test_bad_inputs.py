@@ -102,8 +102,9 @@ def test_huge_images_never_reach_memory(bad_run, maker):
     name = drawing_name(bad_run["sources"][maker.__name__])
     with open(bad_run["clone"] / "benchmarks" / "find_character" / f"{name}.tsv", encoding="utf-8") as handle:
         benchmark = next(csv.DictReader(handle, delimiter="\t"))
-    # 900 (or 144) megapixels decoded would take 2.7 GB (0.43 GB); the stage itself needs ~0.2 GB.
-    assert float(benchmark["max_rss"]) < 400, benchmark
+    # Decoded, 900 (or 144) megapixels of gray would take 900 MB (144 MB) on top of the stage's
+    # own ~55 MB (measured: 53 MB for either, 79 MB for a good 640 x 480 drawing).
+    assert float(benchmark["max_rss"]) < 150, benchmark
 
 
 def test_every_good_drawing_finished(bad_run):
