@@ -155,3 +155,26 @@ evolution:
   ga_blx_alpha: 0.1
   ga_mutation_sigma: 0.1
   ga_mutation_probability: null
+
+motion:
+  # Frames per second of motion.json (divides the 60 physics steps per second);
+  # null seconds replays for the evolution's 15 s.
+  fps: 30.0
+  seconds: null
+  # The loop starts after at least 1 s (the body settles from its drawn pose),
+  # where the motion begins to repeat, and within the first 60 % of the replay.
+  min_transient_s: 1.0
+  max_transient_fraction: 0.6
+  transient_tolerance: 0.05
+  # Periods searched, and at most 3 of them in the loop.
+  min_period_s: 0.25
+  max_period_s: 4.0
+  max_cycles: 3
+  # Below periodicity 0.5 a motion is not periodic; under 0.01 rad RMS it is at rest.
+  min_periodicity: 0.5
+  min_motion_rad: 0.01
+  # The seed with the highest distance^1 x periodicity^1 x pose^1 wins (a seed
+  # ended by the speed, height or jitter rule ranks last).
+  weight_distance: 1.0
+  weight_periodicity: 1.0
+  weight_pose: 1.0

@@ -7,6 +7,7 @@ import jsonschema
 import pytest
 import yaml
 
+import choose_motion
 import extract_drawing
 import skeletonize_drawing
 from doodlewalk import creature
@@ -31,13 +32,14 @@ def dataclass_defaults(cls):
         ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
+        ("motion", dataclass_defaults(choose_motion.MotionSettings)),
     ],
 )
 def test_schema_defaults_are_the_code_defaults(section, code_defaults):
     assert schema_defaults(section) == code_defaults
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution"])
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution", "motion"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

@@ -188,3 +188,57 @@ def read_skeleton(path: str | os.PathLike) -> dict:
     validate(skeleton, "skeleton", path)
     check_skeleton_tree(skeleton, path)
     return skeleton
+
+
+MOTION_FORMAT = "doodlewalk.motion/1"
+_MOTION_FRAMES = ("time_s", "positions_m", "angles_rad")
+
+
+def motion_text(motion: dict) -> str:
+    """A motion document as JSON text: sorted keys, one line per frame of its frame arrays.
+
+    The same document gives the same bytes; any JSON reader reads it.
+    """
+    placeholders = {key: f"@@{key}@@" for key in _MOTION_FRAMES}
+    shallow = {key: (placeholders[key] if key in placeholders else value) for key, value in motion.items()}
+    text = json.dumps(shallow, indent=1, sort_keys=True, allow_nan=False)
+    for key, mark in placeholders.items():
+        frames = motion[key]
+        body = ",\n  ".join(json.dumps(frame, separators=(",", ":"), allow_nan=False) for frame in frames)
+        text = text.replace(f'"{mark}"', f"[\n  {body}\n ]" if frames else "[]")
+    return text + "\n"
+
+
+def check_motion(motion: dict, source: str | os.PathLike) -> None:
+    """Check what the schema cannot: frame arrays of one length and shape, the loop inside them."""
+    frames, bones = len(motion["time_s"]), motion["bones"]
+    positions = np.asarray(motion["positions_m"], dtype=float)
+    angles = np.asarray(motion["angles_rad"], dtype=float)
+    if positions.shape != (frames, bones, 2):
+        raise ArtifactError(f"{source}: positions_m has shape {positions.shape}, expected ({frames}, {bones}, 2)")
+    if angles.shape != (frames, bones):
+        raise ArtifactError(f"{source}: angles_rad has shape {angles.shape}, expected ({frames}, {bones})")
+    times = np.asarray(motion["time_s"], dtype=float)
+    if frames and (times[0] != 0 or np.any(np.diff(times) <= 0)):
+        raise ArtifactError(f"{source}: time_s must start at 0 and increase")
+    loop = motion["loop"]
+    if not 0 <= loop["start_frame"] < loop["end_frame"] <= frames:
+        raise ArtifactError(f"{source}: loop frames {loop['start_frame']}..{loop['end_frame']} are not within "
+                            f"0..{frames}")
+    if motion["chosen_seed"] not in [s["seed"] for s in motion["seeds"]]:
+        raise ArtifactError(f"{source}: chosen_seed {motion['chosen_seed']} is not among the seeds")
+
+
+def write_motion(path: str | os.PathLike, motion: dict) -> None:
+    """Validate a motion document (``doodlewalk.motion/1``) and write it atomically."""
+    validate(motion, "motion", path)
+    check_motion(motion, path)
+    write_bytes(path, motion_text(motion).encode("utf-8"))
+
+
+def read_motion(path: str | os.PathLike) -> dict:
+    """Read and validate ``motion.json``."""
+    motion = read_json(path)
+    validate(motion, "motion", path)
+    check_motion(motion, path)
+    return motion

@@ -444,3 +444,76 @@ properties:
         maximum: 1
         description: GA mutation probability per gene; null means 1/n for n genes.
         default: null
+  motion:
+    type: object
+    additionalProperties: false
+    description: Choosing the best seed and cutting its loop (scripts/choose_motion.py).
+    default: {}
+    properties:
+      fps:
+        type: number
+        exclusiveMinimum: 0
+        description: Frames per second of the recorded motion; must divide physics.steps_per_second (60, 30, 20, 15, 12, 10, ...).
+        default: 30.0
+      seconds:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        description: Replay length in seconds; null replays for the evolution's seconds.
+        default: null
+      min_transient_s:
+        type: number
+        minimum: 0
+        description: At least this much of the replay's start (seconds) is dropped before the loop, while the body settles from its drawn pose.
+        default: 1.0
+      max_transient_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: The loop starts within this fraction of the replay.
+        default: 0.6
+      transient_tolerance:
+        type: number
+        minimum: 0
+        description: The periodic part starts where, for a whole period, every frame repeats one period later to within the motion's best repeat error plus this times its RMS amplitude.
+        default: 0.05
+      min_period_s:
+        type: number
+        exclusiveMinimum: 0
+        description: Shortest period searched, in seconds.
+        default: 0.25
+      max_period_s:
+        type: number
+        exclusiveMinimum: 0
+        description: Longest period searched, in seconds (also the longest loop of a motion that is not periodic).
+        default: 4.0
+      max_cycles:
+        type: integer
+        minimum: 1
+        description: The loop holds at most this many periods.
+        default: 3
+      min_periodicity:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Below this periodicity a motion is not periodic; its loop is the stretch whose ends match best.
+        default: 0.5
+      min_motion_rad:
+        type: number
+        minimum: 0
+        description: A pose whose RMS motion after the transient is below this (radians) is at rest (periodicity 0).
+        default: 0.01
+      weight_distance:
+        type: number
+        minimum: 0
+        description: "Exponent of the distance (body lengths) in the seed's score: distance^w_d x periodicity^w_p x pose^w_c."
+        default: 1.0
+      weight_periodicity:
+        type: number
+        minimum: 0
+        description: Exponent of the periodicity in the seed's score.
+        default: 1.0
+      weight_pose:
+        type: number
+        minimum: 0
+        description: Exponent of the pose consistency in the seed's score.
+        default: 1.0
