@@ -173,6 +173,8 @@ motion:
   # Below periodicity 0.5 a motion is not periodic; under 0.01 rad RMS it is at rest.
   min_periodicity: 0.5
   min_motion_rad: 0.01
+  # A motion that is not periodic loops over its best-matching 2 to 4 s.
+  aperiodic_loop_s: 2.0
   # The seed with the highest distance^1 x periodicity^1 x pose^1 wins (a seed
   # ended by the speed, height or jitter rule ranks last).
   weight_distance: 1.0

@@ -54,7 +54,9 @@ The loop
        then the fewest cycles, then the length nearest c * P wins.
     3. A motion that never becomes periodic (no autocorrelation peak, periodicity under
        ``min_periodicity``, or at rest) still gets a loop: one "cycle" of any length between
-       ``min_period_s`` and ``max_period_s``, cut by the same seam criterion from
+       ``aperiodic_loop_s`` and ``max_period_s`` (the seam of a short stretch always matches
+       well, but a fraction of a second of an irregular motion, looped, looks like a
+       twitch), cut by the same seam criterion from
        ``min_transient_s`` on (of equally good seams, the earliest start and then the longest
        stretch, to show as much of the motion as a seamless loop can); the reason says so.
 """
@@ -101,6 +103,8 @@ class MotionSettings:
     min_periodicity: below this, a motion is not periodic (the loop is cut at its best seam).
     min_motion_rad: a pose signal whose RMS motion after the transient is below this (rad)
         is at rest: periodicity 0.
+    aperiodic_loop_s: the loop of a motion that is not periodic lasts at least this long
+        (up to max_period_s), in seconds, when the replay is long enough.
     weight_distance, weight_periodicity, weight_pose: exponents of the score's three factors.
     """
 
@@ -114,6 +118,7 @@ class MotionSettings:
     max_cycles: int = 3
     min_periodicity: float = 0.5
     min_motion_rad: float = 0.01
+    aperiodic_loop_s: float = 2.0
     weight_distance: float = 1.0
     weight_periodicity: float = 1.0
     weight_pose: float = 1.0
@@ -325,7 +330,9 @@ def find_loop(pose: np.ndarray, fps: float, settings: MotionSettings) -> Loop:
     if not periodic or not lengths or start_from + min(lengths) > n - 1:
         periodic = False
         start_from = first
-        lengths = list(range(min_lag, max_lag + 1))
+        longest = max(min(max_lag, n - 1 - first), min_lag)
+        shortest = min(max(int(round(settings.aperiodic_loop_s * fps)), min_lag), longest)
+        lengths = list(range(shortest, longest + 1))
         cycles = [1] * len(lengths)
         nominal = [0.0] * len(lengths)
     cands = [(s, length, c, dev) for length, c, dev in zip(lengths, cycles, nominal)
@@ -541,7 +548,9 @@ def motion_document(drawing: str, seeds: Sequence[SeedMotion], settings: MotionS
             "period_frames": round(period_frames, 6),
             "cycles": loop.cycles,
             "period_s": round(period_frames / fps, 6),
-            "distance_m": round(float(positions[loop.end, root, 0] - positions[loop.start, root, 0]), 6),
+            # From the stored (rounded) positions, so that readers find exactly this advance.
+            "distance_m": round(round(float(positions[loop.end, root, 0]), 6)
+                                - round(float(positions[loop.start, root, 0]), 6), 6),
             "seam_error": round(loop.seam_error, 6),
         },
         "pixels_per_metre": float(replay["pixels_per_metre"]),

@@ -89,7 +89,7 @@ def test_a_motion_that_never_repeats_still_gets_a_loop_and_low_periodicity():
     walk = np.cumsum(rng.normal(0, 0.03, (301, 5)), axis=0)
     loop = choose_motion.find_loop(walk, FPS, MotionSettings())
     assert not loop.periodic and loop.periodicity < 0.5
-    assert loop.cycles == 1 and FPS * 0.25 <= loop.end - loop.start <= FPS * 4.0
+    assert loop.cycles == 1 and FPS * 2.0 <= loop.end - loop.start <= FPS * 4.0, "a long stretch, not a twitch"
     assert loop.start >= FPS * 1.0
     reason = choose_motion.choice_reason([_seed(1, 2.0, loop.periodicity, 0.8, loop=loop)], FPS)
     assert "never becomes periodic" in reason
@@ -256,6 +256,8 @@ def test_a_broken_motion_file_is_an_error_naming_it(tiny_genomes, tmp_path):
         (lambda m: m["positions_m"].pop(), "positions_m"),
         (lambda m: m["loop"].update(end_frame=len(m["time_s"]) + 5), "loop frames"),
         (lambda m: m["seeds"][0].update(cause="bored"), "cause"),
+        (lambda m: m["angles_rad"][len(m["angles_rad"]) // 2].__setitem__(0, "x"), "frame arrays"),
+        (lambda m: m["positions_m"][3].pop(), "frame arrays"),
     ]:
         broken = json.loads(json.dumps(motion))
         breakage(broken)

@@ -212,13 +212,18 @@ def motion_text(motion: dict) -> str:
 def check_motion(motion: dict, source: str | os.PathLike) -> None:
     """Check what the schema cannot: frame arrays of one length and shape, the loop inside them."""
     frames, bones = len(motion["time_s"]), motion["bones"]
-    positions = np.asarray(motion["positions_m"], dtype=float)
-    angles = np.asarray(motion["angles_rad"], dtype=float)
+    try:
+        positions = np.asarray(motion["positions_m"], dtype=float)
+        angles = np.asarray(motion["angles_rad"], dtype=float)
+        times = np.asarray(motion["time_s"], dtype=float)
+    except (TypeError, ValueError) as error:  # ragged or not numbers
+        raise ArtifactError(f"{source}: the frame arrays are not arrays of numbers of one shape ({error})") from error
+    if not (np.isfinite(positions).all() and np.isfinite(angles).all() and np.isfinite(times).all()):
+        raise ArtifactError(f"{source}: the frame arrays hold numbers that are not finite")
     if positions.shape != (frames, bones, 2):
         raise ArtifactError(f"{source}: positions_m has shape {positions.shape}, expected ({frames}, {bones}, 2)")
     if angles.shape != (frames, bones):
         raise ArtifactError(f"{source}: angles_rad has shape {angles.shape}, expected ({frames}, {bones})")
-    times = np.asarray(motion["time_s"], dtype=float)
     if frames and (times[0] != 0 or np.any(np.diff(times) <= 0)):
         raise ArtifactError(f"{source}: time_s must start at 0 and increase")
     loop = motion["loop"]
@@ -229,16 +234,33 @@ def check_motion(motion: dict, source: str | os.PathLike) -> None:
         raise ArtifactError(f"{source}: chosen_seed {motion['chosen_seed']} is not among the seeds")
 
 
+def validate_motion(motion: Any, source: str | os.PathLike) -> None:
+    """Validate a motion document against its schema and :func:`check_motion`.
+
+    The schema sees the first and last frames of the frame arrays (jsonschema takes about a
+    second for the 65 000 numbers of 15 s of a 48-bone creature); numpy then checks that
+    every frame has the same shape and only finite numbers.
+    """
+    if isinstance(motion, dict):
+        view = dict(motion)
+        for key in _MOTION_FRAMES:
+            frames = motion.get(key)
+            if isinstance(frames, list) and len(frames) > 2:
+                view[key] = [frames[0], frames[-1]]
+        validate(view, "motion", source)
+    else:
+        validate(motion, "motion", source)
+    check_motion(motion, source)
+
+
 def write_motion(path: str | os.PathLike, motion: dict) -> None:
     """Validate a motion document (``doodlewalk.motion/1``) and write it atomically."""
-    validate(motion, "motion", path)
-    check_motion(motion, path)
+    validate_motion(motion, path)
     write_bytes(path, motion_text(motion).encode("utf-8"))
 
 
 def read_motion(path: str | os.PathLike) -> dict:
     """Read and validate ``motion.json``."""
     motion = read_json(path)
-    validate(motion, "motion", path)
-    check_motion(motion, path)
+    validate_motion(motion, path)
     return motion

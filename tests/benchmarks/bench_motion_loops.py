@@ -54,7 +54,8 @@ def draw(motion: dict, skeleton: dict, measures: dict, path: Path) -> None:
     loop = motion["loop"]
     s, e = loop["start_frame"], loop["end_frame"]
     t = np.asarray(motion["time_s"])
-    fig, axes = plt.subplots(3, 1, figsize=(11, 10), gridspec_kw={"height_ratios": [1, 1, 1.3]})
+    fig, axes = plt.subplots(3, 1, figsize=(12, 10), gridspec_kw={"height_ratios": [1, 1, 1.2]},
+                             layout="constrained")
     ax = axes[0]
     for j in range(pose.shape[1] - 2):
         ax.plot(t, pose[:, j], lw=0.8)
@@ -68,6 +69,7 @@ def draw(motion: dict, skeleton: dict, measures: dict, path: Path) -> None:
                  f"({loop['cycles']} x {loop['period_s']:.2f} s), seam error {loop['seam_error']:.4f} rad")
     ax = axes[1]
     tiled = np.concatenate([pose[s:e]] * 3)
+    tiled[:, -2] = (tiled[:, -2] + np.pi) % (2 * np.pi) - np.pi  # a rolling body's turn, wrapped
     tt = np.arange(len(tiled)) / fps
     for j in range(pose.shape[1] - 2):
         ax.plot(tt, tiled[:, j], lw=0.8)
@@ -76,13 +78,13 @@ def draw(motion: dict, skeleton: dict, measures: dict, path: Path) -> None:
     for k in (1, 2):
         ax.axvline(k * (e - s) / fps, color="red", lw=0.8)
     ax.set_xlabel("time in the looped animation (s); red: seams")
-    ax.set_ylabel("rad")
+    ax.set_ylabel("rad (root turn wrapped)")
     ax = axes[2]
     positions = np.asarray(motion["positions_m"])
     angles = np.asarray(motion["angles_rad"])
     lengths = plan.lengths
     moments = list(np.linspace(s, e - 1, 6).round().astype(int)) + ([e] if e < len(t) else [])
-    spacing = 1.2 * max(plan.body_length_m, 0.5)
+    spacing = 1.2 * max(plan.body_length_m, plan.height_m, float(plan.lengths.max()))
     for k, f in enumerate(moments):
         x0 = positions[s, plan.root, 0]
         offset = k * spacing
@@ -98,7 +100,6 @@ def draw(motion: dict, skeleton: dict, measures: dict, path: Path) -> None:
     ax.set_aspect("equal")
     ax.set_title("the body through the loop (root x made 0 at the loop's start, then spaced)")
     ax.set_ylim(-0.2, None)
-    fig.tight_layout()
     fig.savefig(path, dpi=80)
     plt.close(fig)
 

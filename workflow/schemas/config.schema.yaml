@@ -502,6 +502,11 @@ properties:
         minimum: 0
         description: A pose whose RMS motion after the transient is below this (radians) is at rest (periodicity 0).
         default: 0.01
+      aperiodic_loop_s:
+        type: number
+        exclusiveMinimum: 0
+        description: The loop of a motion that is not periodic lasts at least this long (up to max_period_s), in seconds, when the replay is long enough; a short stretch of an irregular motion, looped, looks like a twitch.
+        default: 2.0
       weight_distance:
         type: number
         minimum: 0
