@@ -76,6 +76,8 @@ def test_good_drawings_have_every_artifact(small_run):
             assert mask[int(round(joint["y"])), int(round(joint["x"]))]
         assert (folder / "skeleton.png").stat().st_size > 0
         assert (folder / "fitness.png").stat().st_size > 0
+        motion = artifacts.read_motion(folder / "motion.json")
+        assert [s["seed"] for s in motion["seeds"]] == config["seeds"] and motion["bones"] == len(skeleton["bones"])
         for seed in config["seeds"]:
             with np.load(folder / f"seed{seed}" / "genome.npz") as genome:
                 assert len(genome["best_fitness"]) == config["evolution"]["generations"]
