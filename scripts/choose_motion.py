@@ -431,7 +431,8 @@ def analyse_seed(skeleton: Mapping[str, Any], genome: Mapping[str, Any], setting
     try:
         loop = find_loop(pose, settings.fps, settings)
     except ValueError as error:
-        raise ValueError(f"{source}: {error}") from error
+        raise ValueError(f"{source}: {error}; replay longer (motion.seconds) or lower motion.min_transient_s") \
+            from error
     best = np.asarray(genome.get("best_fitness", []), float)
     return SeedMotion(
         seed=int(genome["seed"]),

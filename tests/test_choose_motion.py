@@ -267,6 +267,13 @@ def test_a_broken_motion_file_is_an_error_naming_it(tiny_genomes, tmp_path):
             artifacts.read_motion(path)
 
 
+def test_too_short_a_replay_of_a_real_genome_says_which_setting_to_change(tiny_genomes, tmp_path):
+    folder, genomes = tiny_genomes
+    with pytest.raises(ValueError, match="seed1/genome.npz.*too few.*motion.seconds"):
+        choose_motion.choose_file(folder / "skeleton.json", genomes, tmp_path / "motion.json",
+                                  MotionSettings(seconds=1.2))
+
+
 def test_a_genome_of_another_skeleton_is_an_error_naming_it(tiny_genomes, tmp_path):
     folder, genomes = tiny_genomes
     artifacts.write_skeleton(tmp_path / "skeleton.json", dict(creature.example_skeleton("stick"), drawing="quadruped"))
