@@ -162,7 +162,7 @@ motion:
   fps: 30.0
   seconds: null
   # The loop starts after at least 1 s (the body settles from its drawn pose),
-  # where the motion begins to repeat, and within the first 60 % of the replay.
+  # where the motion begins to repeat (found within the first 60 % of the replay).
   min_transient_s: 1.0
   max_transient_fraction: 0.6
   transient_tolerance: 0.05

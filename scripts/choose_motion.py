@@ -43,8 +43,9 @@ The loop
        percentile over the replay of that worst-in-a-period repeat error, the best repeat the
        motion achieves; ``amplitude`` the pose signal's RMS), and no later than
        ``max_transient_fraction`` of the replay.
-    2. Cut: start s in [that frame, the latest allowed start] and length L within 2 frames of
-       c * P for c = 1 .. ``max_cycles`` whole cycles; the loop's frames are s .. s + L - 1,
+    2. Cut: start s anywhere in the periodic part and length L within 2 frames
+       or 5 % (whichever is more; a real gait's cycles vary) of c * P for c = 1 ..
+       ``max_cycles`` whole cycles; the loop's frames are s .. s + L - 1,
        so frame s + L (the frame after the last) is what playing the loop shows as frame s.
        The seam error is ``sqrt(mean over pose coordinates of (pose[s+L] - pose[s])**2 +
        ((velocity[s+L] - velocity[s]) / omega)**2)`` with ``omega = 2 pi / P`` (rad/s) so that
@@ -85,7 +86,8 @@ EXPLOIT_CAUSES = ("speed", "height", "jitter")
 
 PEAK_SHARE = 0.9  # the period is the shortest lag whose autocorrelation peak reaches this share of the highest
 NEAR_BEST_FRAMES = 0.2  # seam errors within this share of one frame's RMS change of the best count as equally good
-LENGTH_SLACK = 2  # frames: the loop's length may differ from a whole number of periods by this much
+LENGTH_SLACK = 2  # frames: the loop's length may differ from a whole number of periods by this much,
+LENGTH_SLACK_SHARE = 0.05  # or by this share of it, if more (the cycles of a real gait vary in length)
 
 
 @dataclass
@@ -95,7 +97,8 @@ class MotionSettings:
     fps: frames per second of the recorded motion; must divide physics.steps_per_second.
     seconds: replay length in seconds; None replays for the evolution's seconds.
     min_transient_s: at least this much of the start is dropped before the loop, in seconds.
-    max_transient_fraction: the loop starts within this fraction of the replay.
+    max_transient_fraction: the transient ends, and the periodic part begins, within this
+        fraction of the replay; the loop may lie anywhere after it.
     transient_tolerance: the periodic part starts where the motion repeats one period later
         to within its best repeat error plus this times its RMS amplitude.
     min_period_s, max_period_s: the range of periods searched, in seconds.
@@ -322,7 +325,8 @@ def find_loop(pose: np.ndarray, fps: float, settings: MotionSettings) -> Loop:
     if periodic:
         for c in range(1, max(int(settings.max_cycles), 1) + 1):
             centre = int(round(c * period))
-            for length in range(centre - LENGTH_SLACK, centre + LENGTH_SLACK + 1):
+            slack = max(LENGTH_SLACK, int(round(LENGTH_SLACK_SHARE * c * period)))
+            for length in range(centre - slack, centre + slack + 1):
                 if length >= 2:
                     lengths.append(length)
                     cycles.append(c)
@@ -336,7 +340,7 @@ def find_loop(pose: np.ndarray, fps: float, settings: MotionSettings) -> Loop:
         cycles = [1] * len(lengths)
         nominal = [0.0] * len(lengths)
     cands = [(s, length, c, dev) for length, c, dev in zip(lengths, cycles, nominal)
-             for s in range(start_from, latest_start + 1) if s + length <= n - 1]
+             for s in range(start_from, n - 1 - length + 1)]
     if not cands:
         raise ValueError(f"no loop fits in {n} frames from frame {start_from}")
     starts = np.array([c[0] for c in cands])
@@ -500,7 +504,7 @@ def choice_reason(ranked: Sequence[SeedMotion], fps: float) -> str:
     loop = chosen.loop
     length_s = (loop.end - loop.start) / fps
     if loop.periodic:
-        parts.append(f"loop: {loop.cycles} cycle(s) of {loop.period_frames / fps:.2f} s from {loop.start / fps:.2f} s "
+        parts.append(f"loop: {loop.cycles} cycle(s) of {length_s / loop.cycles:.2f} s from {loop.start / fps:.2f} s "
                      f"to {loop.end / fps:.2f} s, seam error {loop.seam_error:.4f} rad")
     elif loop.at_rest:
         parts.append(f"the body is at rest after the transient (RMS motion {loop.motion_rad:.4f} rad): "

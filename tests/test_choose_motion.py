@@ -60,7 +60,7 @@ def test_a_gait_after_a_transient_gives_its_period_start_and_a_seamless_loop(per
     assert abs(loop.transient_end - start) <= 2
     assert loop.start >= start - 2, "the loop lies in the periodic part"
     length = loop.end - loop.start
-    assert abs(length - loop.cycles * true_period) <= choose_motion.LENGTH_SLACK
+    assert abs(length - loop.cycles * true_period) <= 2
     assert loop.seam_error < 0.5 * frame_change(pose, loop.start, loop.end), "the seam is smaller than one frame's motion"
 
 

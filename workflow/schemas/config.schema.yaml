@@ -469,7 +469,7 @@ properties:
         type: number
         minimum: 0
         maximum: 1
-        description: The loop starts within this fraction of the replay.
+        description: The transient ends, and the periodic part begins, within this fraction of the replay; the loop may lie anywhere after it.
         default: 0.6
       transient_tolerance:
         type: number
