@@ -194,6 +194,20 @@ def test_replay_frame_zero_is_the_drawn_pose_standing_on_the_ground(kind, fps):
     assert replay["positions"][1:].std(axis=0).max() > 0, "the body moves after frame 0"
 
 
+@pytest.mark.parametrize("kind", ["quadruped", "twelve"])
+def test_a_real_creature_whose_motors_hold_still_comes_to_rest_and_still_gets_a_loop(kind):
+    skeleton = creature.example_skeleton(kind)
+    settings = creature.full_settings({"evolution": {"seconds": 5.0}})
+    layout = creature.network_layout(creature.plan_creature(skeleton))
+    genome = {"weights": np.zeros(layout.n_weights), "settings": settings, "seed": np.int64(4),
+              "best_fitness": np.zeros(1)}
+    seed = choose_motion.analyse_seed(skeleton, genome, MotionSettings())
+    assert seed.loop.at_rest and seed.periodicity == 0.0 and seed.body_lengths < 0.01
+    assert 30 <= seed.loop.start < seed.loop.end < 151 and seed.loop.seam_error < 1e-3
+    ranked = choose_motion.rank_seeds([seed], MotionSettings())
+    assert ranked[0].score == 0.0 and "at rest" in choose_motion.choice_reason(ranked, FPS)
+
+
 def test_an_fps_that_does_not_divide_the_step_rate_is_refused():
     with pytest.raises(ValueError, match="must divide"):
         choose_motion.check_fps(25.0, 60, "motion.fps")
