@@ -64,7 +64,6 @@ The loop
 
 import argparse
 import dataclasses
-import json
 import logging
 import math
 import sys
@@ -321,7 +320,7 @@ def find_loop(pose: np.ndarray, fps: float, settings: MotionSettings) -> Loop:
         else:
             period, periodicity = refined, refined_periodicity
     periodic = period is not None and periodicity >= settings.min_periodicity
-    starts, lengths, cycles, nominal = [], [], [], []
+    lengths, cycles, nominal = [], [], []
     if periodic:
         for c in range(1, max(int(settings.max_cycles), 1) + 1):
             centre = int(round(c * period))
@@ -343,10 +342,10 @@ def find_loop(pose: np.ndarray, fps: float, settings: MotionSettings) -> Loop:
              for s in range(start_from, n - 1 - length + 1)]
     if not cands:
         raise ValueError(f"no loop fits in {n} frames from frame {start_from}")
-    starts = np.array([c[0] for c in cands])
-    ends = starts + np.array([c[1] for c in cands])
+    starts = np.array([cand[0] for cand in cands])
+    ends = starts + np.array([cand[1] for cand in cands])
     # omega: the motion's period, or the loop's own length when it is not periodic.
-    period_s = np.array([(c[1] / c[2]) if periodic else c[1] for c in cands], float) / fps
+    period_s = np.array([(cand[1] / cand[2]) if periodic else cand[1] for cand in cands], float) / fps
     errors = seam_errors(pose, velocity, starts, ends, 2.0 * np.pi / period_s)
     # Seams closer to the best than a fraction of one frame's change look the same.
     steps = pose_difference(pose[start_from + 1:], pose[start_from:-1])
