@@ -113,6 +113,7 @@ def test_sigkill_then_rerun_gives_the_same_bytes(reference, tmp_path_factory, st
     assert (clone / ".snakemake" / "locks").is_dir() and any((clone / ".snakemake" / "locks").iterdir()), \
         "a SIGKILLed run leaves Snakemake's lock behind"
     result = run(clone, "-j2")  # the same command as the first time, no flags added
+    assert "workflow specific profile profiles/default" in result.stderr, "rerun-incomplete comes from the profile"
     assert "removed the directory lock of a run that was killed" in result.stderr
     if stage == "evolution":
         logs = " ".join(p.read_text() for p in (clone / "logs" / "evolve_controller").rglob("*.log"))
