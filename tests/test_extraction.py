@@ -217,3 +217,23 @@ def test_sprite_of_a_character_filling_the_whole_photo():
     mask[5:55, 5:75] = True
     sprite = ed.make_sprite(rgb, mask, (0, 0, 80, 60))
     assert sprite.shape == (60, 80, 4) and sprite[30, 40, 3] == 255 and sprite[0, 0, 3] == 0
+
+
+@pytest.mark.parametrize("maker, words", [("handwriting", "none stands out"), ("black_page", "dark all over")])
+def test_pages_without_a_character_are_refused_with_their_own_reason(tmp_path, maker, words):
+    import bad_inputs
+
+    filename, data = getattr(bad_inputs, maker)()
+    path = tmp_path / filename
+    path.write_bytes(data)
+    with pytest.raises(ed.RefusedDrawing, match=words):
+        ed.extract(path, ed.ExtractionSettings(), with_sprite=False)
+
+
+def test_two_characters_of_a_size_are_not_a_page_of_lookalikes(tmp_path):
+    import bad_inputs
+
+    filename, data = bad_inputs.two_of_a_size()
+    (tmp_path / filename).write_bytes(data)
+    record = ed.extract(tmp_path / filename, ed.ExtractionSettings(), with_sprite=False)["record"]
+    assert record["status"] == "accepted" and len(record["candidates"]) >= 2
