@@ -94,6 +94,7 @@ def evolution_midway(clone):
 KILL_POINTS = {
     "extraction": ("extract_drawing", job_started),
     "evolution": ("evolve_controller", evolution_midway),
+    "motion": ("choose_motion", job_started),
     "export": ("export", job_started),  # the first rule whose name starts with export_ (the GLB stage)
 }
 
