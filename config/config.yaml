@@ -53,6 +53,12 @@ extraction:
   max_ink_fraction: 0.5
   # Refuse a page whose paper varies more than this (pure noise).
   max_paper_noise: 0.08
+  # Refuse a photo whose median brightness (0-255) is below this: no paper.
+  min_paper_brightness: 25
+  # Refuse a page with this many shapes scoring within lookalike_score of
+  # the best (handwriting: no character stands out).
+  max_lookalikes: 6
+  lookalike_score: 0.8
   # Margin around the character in sprite.png (fraction of its size).
   sprite_margin_fraction: 0.05
   # The sprite is a texture: its longer side is at most this (0: no cap).

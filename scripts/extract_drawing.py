@@ -49,18 +49,6 @@ class RefusedDrawing(ValueError):
     """A photo that decodes but holds no character doodlewalk can animate."""
 
 
-LOOKALIKE_SCORE = 0.8
-LOOKALIKE_LIMIT = 6
-"""A page where at least LOOKALIKE_LIMIT shapes score within LOOKALIKE_SCORE of the best has no
-character that stands out (a page of handwriting: every word is a candidate of about the same
-size); two or three characters of a size are still accepted (the first is taken, the others
-recorded)."""
-
-DARK_PAGE_LEVEL = 25
-"""A photo (without alpha) whose median brightness (the brightest channel, 0-255) is below this
-shows no paper: a black page, a lens cap, a photo taken in the dark."""
-
-
 @dataclass(frozen=True)
 class ExtractionSettings:
     """Settings of the extraction stage (config section ``extraction``).
@@ -102,6 +90,14 @@ class ExtractionSettings:
         no clear character.
     max_paper_noise: a page whose paper varies more than this (standard
         deviation of its ink strength) has no clear character.
+    min_paper_brightness: a photo without alpha whose median brightness (its
+        brightest channel, 0-255) is below this shows no paper (a black page,
+        a photo taken in the dark) and is refused.
+    max_lookalikes, lookalike_score: a page where at least ``max_lookalikes``
+        shapes score within ``lookalike_score`` of the best has no character
+        that stands out (a page of handwriting: every word is a candidate of
+        about the same size) and is refused; two or three characters of a
+        size are accepted (the first is taken, the others recorded).
     sprite_margin_fraction: margin around the character in the sprite, as a
         fraction of its larger side.
     sprite_max_px: the sprite's longer side is at most this many pixels (a
@@ -130,6 +126,9 @@ class ExtractionSettings:
     min_character_px: int = 40
     max_ink_fraction: float = 0.5
     max_paper_noise: float = 0.08
+    min_paper_brightness: int = 25
+    max_lookalikes: int = 6
+    lookalike_score: float = 0.8
     sprite_margin_fraction: float = 0.05
     sprite_max_px: int = 1024
     max_megapixels: float = 64.0
@@ -522,7 +521,7 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
         stats["source"] = "alpha"
     else:
         brightness = round(255 * float(np.median(work.max(axis=2))))
-        if brightness < DARK_PAGE_LEVEL:
+        if brightness < settings.min_paper_brightness:
             raise RefusedDrawing(
                 f"no paper found: the photo is dark all over (median brightness {brightness} of 255); "
                 "photograph the drawing on light paper in good light"
@@ -596,8 +595,8 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
     candidates = score_candidates(groups, count, silhouette)
     if not candidates or candidates[0].score <= 0:
         raise RefusedDrawing("no clear character: every shape found runs along the photo's border")
-    lookalikes = sum(c.score >= LOOKALIKE_SCORE * candidates[0].score for c in candidates)
-    if lookalikes >= LOOKALIKE_LIMIT:
+    lookalikes = sum(c.score >= settings.lookalike_score * candidates[0].score for c in candidates)
+    if lookalikes >= settings.max_lookalikes:
         raise RefusedDrawing(
             f"no clear character: {lookalikes} shapes of about the same size and none stands out "
             "(a page of writing?); photograph one drawing at a time"

@@ -144,6 +144,23 @@ properties:
         maximum: 1
         description: A page whose paper varies more than this (standard deviation of its ink strength, 0 to 1) has no clear character and is refused.
         default: 0.08
+      min_paper_brightness:
+        type: integer
+        minimum: 0
+        maximum: 255
+        description: A photo (without alpha) whose median brightness (its brightest channel, 0 to 255) is below this shows no paper (a black page, a photo taken in the dark) and is refused.
+        default: 25
+      max_lookalikes:
+        type: integer
+        minimum: 2
+        description: A page where at least this many shapes score within lookalike_score of the best has no character that stands out (a page of handwriting) and is refused; fewer characters of a size are accepted (the first is taken).
+        default: 6
+      lookalike_score:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: A shape whose candidate score is at least this fraction of the best's is a look-alike of the character (see max_lookalikes).
+        default: 0.8
       stroke_edge_ratio:
         type: number
         minimum: 0
