@@ -93,6 +93,28 @@ skeleton:
   # The character's height in the physical world (metres).
   character_height_m: 1.0
 
+mesh:
+  # As in the paper: the outline by marching squares (on the mask reduced so
+  # the character's longer side is this many pixels), ...
+  working_size: 768
+  # ... specks and pinholes smaller than this (fraction of the height squared)
+  # dropped, ...
+  min_area: 0.0005
+  # ... simplified by Douglas-Peucker (tolerance, fraction of the character's
+  # height; tighter along thin limbs), ear clipping, then edge flips, splits
+  # and smoothing (pymeshlab's isotropic remeshing) to this edge length ...
+  simplify_tolerance: 0.002
+  target_edge_length: 0.03
+  # ... with shorter outline edges where the drawing is thin: its local width
+  # times width_spacing (two rows of triangles across a limb), never below
+  # min_edge_length.
+  min_edge_length: 0.008
+  width_spacing: 0.5
+  remesh_iterations: 6
+  # Bounds on the vertex count (outside them, the lengths are rescaled).
+  min_vertices: 32
+  max_vertices: 4000
+
 # Five evolutions per drawing, as in the paper; each seed is its own job.
 seeds: [1, 2, 3, 4, 5]
 

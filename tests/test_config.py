@@ -9,6 +9,7 @@ import yaml
 
 import extract_drawing
 import skeletonize_drawing
+import triangulate_drawing
 from doodlewalk import creature
 
 REPO = Path(__file__).resolve().parents[1]
@@ -29,6 +30,7 @@ def dataclass_defaults(cls):
     [
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
         ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
+        ("mesh", dataclass_defaults(triangulate_drawing.MeshSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
     ],
@@ -37,7 +39,7 @@ def test_schema_defaults_are_the_code_defaults(section, code_defaults):
     assert schema_defaults(section) == code_defaults
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution"])
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "mesh", "physics", "evolution"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

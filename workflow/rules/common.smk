@@ -29,7 +29,15 @@ wildcard_constraints:
 
 
 # Files of an accepted drawing that the workflow builds, per drawing.
-DRAWING_ARTIFACTS = ["mask.png", "sprite.png", "skeleton.json", "skeleton.png", "fitness.png"]
+DRAWING_ARTIFACTS = [
+    "mask.png",
+    "sprite.png",
+    "skeleton.json",
+    "skeleton.png",
+    "fitness.png",
+    "mesh.obj",
+    "mesh.png",
+]
 
 
 def creature_settings(wildcards):

@@ -254,6 +254,64 @@ properties:
         maximum: 100
         description: The character's height in the physical world, in metres; sets the skeleton's pixels_per_metre.
         default: 1.0
+  mesh:
+    type: object
+    additionalProperties: false
+    description: Triangulation of the mask into mesh.obj (scripts/triangulate_drawing.py). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
+    default: {}
+    properties:
+      working_size:
+        type: integer
+        minimum: 16
+        maximum: 4096
+        description: The outline is traced by marching squares on the mask reduced (area averaging, never enlarged) so the character's longer side is this many working pixels.
+        default: 768
+      min_area:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Outline pieces and holes enclosing less than this fraction of the height squared are dropped (specks, pinholes).
+        default: 0.0005
+      simplify_tolerance:
+        type: number
+        minimum: 0
+        maximum: 0.1
+        description: Douglas-Peucker tolerance of the outline; where the drawing is thin, at most 5 % of its local width (and never below half a working pixel).
+        default: 0.002
+      target_edge_length:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        description: Edge length of the refined mesh (isotropic remeshing's target).
+        default: 0.03
+      min_edge_length:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        description: Shortest outline spacing, used where the drawing is thin (at most target_edge_length).
+        default: 0.008
+      width_spacing:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        description: Outline spacing in a thin part as a multiple of its local width (0.5 gives about two rows of triangles across a limb).
+        default: 0.5
+      remesh_iterations:
+        type: integer
+        minimum: 0
+        maximum: 100
+        description: Iterations of pymeshlab's isotropic explicit remeshing (splits, flips, tangential smoothing); 0 keeps the constrained Delaunay triangulation of the outline.
+        default: 6
+      min_vertices:
+        type: integer
+        minimum: 3
+        description: Fewest vertices of a mesh; below it the lengths are scaled down and the mesh made again.
+        default: 32
+      max_vertices:
+        type: integer
+        minimum: 3
+        description: Most vertices of a mesh; above it the lengths are scaled up and the mesh made again.
+        default: 4000
   physics:
     type: object
     additionalProperties: false
