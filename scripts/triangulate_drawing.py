@@ -832,6 +832,8 @@ def draw_mesh(sprite_bgra: np.ndarray | None, sprite_box, vertices_px, triangles
                   cv2.LINE_AA, shift=4)
     text = f"{drawing}: {len(vertices_px)} vertices, {len(triangles)} triangles, {int(bad.sum())} with an angle < 20 deg"
     scale = max(0.4, max(width, height) / 1800)
+    while scale > 0.3 and cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)[0][0] > width - 16:
+        scale *= 0.9
     cv2.putText(canvas, text, (8, int(22 * scale + 6)), cv2.FONT_HERSHEY_SIMPLEX, scale, (0, 0, 0),
                 max(1, round(scale * 1.5)), cv2.LINE_AA)
     return canvas
