@@ -18,6 +18,7 @@ include: "workflow/rules/extraction.smk"
 include: "workflow/rules/skeleton.smk"
 include: "workflow/rules/evolution.smk"
 include: "workflow/rules/mesh.smk"
+include: "workflow/rules/motion.smk"
 
 
 rule all:

@@ -7,7 +7,9 @@ refined by edge flips, splits and smoothing. Here:
 1. **Outline.** The character's bounding box of the mask is reduced so its
    longer side is ``working_size`` px (area averaging, so the reduced mask
    holds coverage fractions and the outline keeps sub-pixel precision; a
-   4032 x 3024 mask costs a few milliseconds), padded by one pixel, and
+   4032 x 3024 mask costs a few milliseconds), padded, blurred by
+   ``OUTLINE_BLUR`` working px (a binary mask's pixel staircase becomes a
+   smooth edge, so the outline needs no corner at every step), and
    ``skimage.measure.find_contours`` traces it at coverage 0.5. Rings are
    sorted into outlines and holes by nesting; rings enclosing less than
    ``min_area`` (x height squared) are dropped (specks, pinholes).
@@ -81,6 +83,11 @@ from doodlewalk.mesh_format import write_mesh  # noqa: E402
 
 log = logging.getLogger("triangulate_drawing")
 
+# The reduced mask is padded by this many working pixels and blurred by this sigma (working
+# pixels) before tracing: a binary mask's pixel staircase becomes a smooth edge, which the
+# outline then follows without a corner at every step.
+PAD = 4
+OUTLINE_BLUR = 0.6
 # Douglas-Peucker's tolerance is at most this fraction of the drawing's local width ...
 WIDTH_TOLERANCE = 0.05
 # ... and never below this many working pixels (the traced outline's own resolution).
@@ -168,8 +175,8 @@ class Outline:
 
     def working_coordinates(self, points_px: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(rows, cols) in the padded working array of points given in mask pixels."""
-        cols = (points_px[..., 0] - self.origin[0]) / self.scale[0] + 0.5
-        rows = (points_px[..., 1] - self.origin[1]) / self.scale[1] + 0.5
+        cols = (points_px[..., 0] - self.origin[0]) / self.scale[0] - 0.5 + PAD
+        rows = (points_px[..., 1] - self.origin[1]) / self.scale[1] - 0.5 + PAD
         return rows, cols
 
     def inscribed_radius(self, points_px: np.ndarray) -> np.ndarray:
@@ -262,12 +269,13 @@ def trace_outline(mask: np.ndarray, settings: MeshSettings) -> Outline:
     if (width, height) != (crop.shape[1], crop.shape[0]):
         crop = cv2.resize(crop, (width, height), interpolation=cv2.INTER_AREA)
     sx, sy = (x1 - x0) / width, (y1 - y0) / height
-    coverage = np.pad(crop.astype(np.float32) / 255.0, 1)
+    # The padding keeps every contour closed after the blur.
+    coverage = cv2.GaussianBlur(np.pad(crop.astype(np.float32) / 255.0, PAD), (0, 0), OUTLINE_BLUR)
     inside = (coverage > 0.5).astype(np.uint8)
     distance = cv2.distanceTransform(inside, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * float(0.5 * (sx + sy))
     rings = []
     for contour in find_contours(coverage, 0.5):
-        ring = np.column_stack([x0 + (contour[:, 1] - 0.5) * sx, y0 + (contour[:, 0] - 0.5) * sy])[:-1]
+        ring = np.column_stack([x0 + (contour[:, 1] - PAD + 0.5) * sx, y0 + (contour[:, 0] - PAD + 0.5) * sy])[:-1]
         if len(ring) >= 3 and abs(signed_area(ring)) >= settings.min_area * height_px**2:
             rings.append(ring)
     if not rings:

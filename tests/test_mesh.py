@@ -351,7 +351,7 @@ def corpus_mesh(path: Path) -> tuple[np.ndarray, dict, dict]:
 def test_corpus_silhouettes_meet_the_targets(path):
     """Every generated drawing's true silhouette: IoU, angles, validity, vertex bounds, holes."""
     mask, mesh, _ = corpus_mesh(path)
-    check_targets(mask, mesh, iou=0.975, good=0.95)
+    check_targets(mask, mesh)
     found = regions(mask, SETTINGS.min_area * mesh["height_px"] ** 2)
     loops = boundary_loops(mesh["triangles"])
     # Specks and pinholes below mesh.min_area go; every bigger hole of the silhouette stays a hole.
@@ -361,19 +361,13 @@ def test_corpus_silhouettes_meet_the_targets(path):
         assert not covered[row, col], f"hole at ({col}, {row}) was filled"
 
 
-def test_the_corpus_as_a_whole_meets_the_targets():
-    """Across the 40 drawings: IoU >= 0.98 for nearly all, >= 95 % good triangles for all.
-
-    The per-drawing test allows IoU 0.975: the thinnest pencil stick figures
-    (5 px strokes with pixel-staircase outlines) lose about 2 % of their
-    area to any outline smooth enough for good triangles.
-    """
+def test_the_corpus_as_a_whole_is_faithful():
+    """Across the 40 drawings the mesh is not just above the line: mean IoU and the share of good triangles."""
     qualities = [corpus_mesh(path)[2] for path in CORPUS]
-    ious = np.array([q["iou"] for q in qualities])
+    triangles = np.array([q["triangles"] for q in qualities])
     goods = np.array([q["good_share"] for q in qualities])
-    assert np.mean(ious >= 0.98) >= 0.9, sorted(ious)[:6]
-    assert np.all(goods >= 0.95)
-    assert ious.mean() >= 0.985
+    assert np.mean([q["iou"] for q in qualities]) >= 0.985
+    assert np.sum(goods * triangles) / triangles.sum() >= 0.98
 
 
 def test_real_reference_masks_meet_the_targets(shared_drawings):

@@ -37,6 +37,7 @@ DRAWING_ARTIFACTS = [
     "fitness.png",
     "mesh.obj",
     "mesh.png",
+    "motion.json",
 ]
 
 
