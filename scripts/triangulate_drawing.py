@@ -886,14 +886,17 @@ def process(mask_path, character_path, sprite_path, out_mesh, out_picture, drawi
         raise ValueError(f"{mask_path}: {error}") from error
     size = texture_size(record)
     uv = texture_coordinates(mesh["vertices_px"], record["sprite_box"], float(record["sprite_scale"]), size)
-    write_mesh(out_mesh, mesh["vertices_px"], uv, mesh["triangles"], drawing, size)
     elapsed = time.perf_counter() - start
     quality = mesh_quality(mesh["vertices_px"], mesh["triangles"])
     log.info("%s: %d vertices, %d triangles, %.1f %% without an angle under 20 deg, min angle %.1f deg, "
              "passes %s, length scale %.2f, %.0f ms", drawing, quality["vertices"], quality["triangles"],
              100 * quality["good_share"], quality["min_angle_deg"], mesh["passes"], mesh["scale"], 1000 * elapsed)
-    picture = draw_mesh(_read_sprite(sprite_path), record["sprite_box"], mesh["vertices_px"], mesh["triangles"],
-                        drawing, mask)
+    sprite = _read_sprite(sprite_path)
+    if sprite is not None and (sprite.shape[1], sprite.shape[0]) != size:
+        raise ArtifactError(f"{sprite_path}: the sprite is {sprite.shape[1]} x {sprite.shape[0]} pixels, but "
+                            f"{character_path}'s sprite_box and sprite_scale make it {size[0]} x {size[1]}")
+    write_mesh(out_mesh, mesh["vertices_px"], uv, mesh["triangles"], drawing, size)
+    picture = draw_mesh(sprite, record["sprite_box"], mesh["vertices_px"], mesh["triangles"], drawing, mask)
     write_png(out_picture, picture, level=1, png_filter=cv2.IMWRITE_PNG_FILTER_UP)
     return {**mesh, "uv": uv, "quality": quality}
 

@@ -296,6 +296,16 @@ def test_the_stage_writes_a_mesh_and_a_picture_and_is_deterministic(tmp_path):
         ["mask.png", "character.json", "sprite.png", "mesh1.obj", "mesh1.png", "mesh2.obj", "mesh2.png"])
 
 
+def test_a_sprite_that_does_not_match_character_json_is_an_error(tmp_path):
+    write_mask(tmp_path / "mask.png", disc(100, (50, 50), 30))
+    write_json(tmp_path / "character.json", {"status": "accepted", "sprite_box": [10, 10, 90, 90], "sprite_scale": 1})
+    cv2.imwrite(str(tmp_path / "sprite.png"), np.zeros((40, 40, 4), np.uint8))
+    with pytest.raises(ArtifactError, match="sprite.png: the sprite is 40 x 40 pixels.*80 x 80"):
+        td.process(tmp_path / "mask.png", tmp_path / "character.json", tmp_path / "sprite.png",
+                   tmp_path / "mesh.obj", tmp_path / "mesh.png", "x", SETTINGS)
+    assert not (tmp_path / "mesh.obj").exists()
+
+
 def test_the_command_line_refuses_a_refused_drawing(tmp_path):
     write_mask(tmp_path / "mask.png", disc(100, (50, 50), 30))
     write_json(tmp_path / "character.json", {"status": "refused", "reason": "blank page"})
