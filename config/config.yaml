@@ -155,3 +155,17 @@ evolution:
   ga_blx_alpha: 0.1
   ga_mutation_sigma: 0.1
   ga_mutation_probability: null
+
+skinning:
+  # Each vertex follows at most four bones, weighted by a Gaussian of its walking
+  # distance over the mesh to each bone (two legs drawn close together stay apart);
+  # sigma is 3 % of the character's size.
+  sigma_fraction: 0.03
+  region_width_ratio: 1.0
+  max_influences: 4
+
+export:
+  # The GLB's material: the sprite cut out at alpha 0.5, double-sided, unlit.
+  alpha_mode: MASK
+  alpha_cutoff: 0.5
+  unlit: true

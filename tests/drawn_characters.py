@@ -166,7 +166,7 @@ def stick_character(scale: int = 2) -> dict:
 STUDY_DRAWINGS = Path(__file__).resolve().parents[1] / "study" / "drawings"
 
 
-def study_character(name: str, folder: Path, cells_per_side: int = 60) -> dict:
+def study_character(name: str, folder: Path, cells_per_side: int = 60, photo: Path | None = None) -> dict:
     """One of the study's drawings through extraction and skeletonization, as real-size inputs.
 
     The mesh is a grid triangulation (cells of 1/``cells_per_side`` of the character's longer
@@ -175,7 +175,7 @@ def study_character(name: str, folder: Path, cells_per_side: int = 60) -> dict:
     import extract_drawing
     import skeletonize_drawing
 
-    photo = next(STUDY_DRAWINGS.glob(f"{name}.*"))
+    photo = photo or next(STUDY_DRAWINGS.glob(f"{name}.*"))
     result = extract_drawing.extract(photo, extract_drawing.ExtractionSettings())
     folder.mkdir(parents=True, exist_ok=True)
     extract_drawing.write_outputs(result, folder / "mask.png", folder / "sprite.png")

@@ -144,7 +144,7 @@ def test_the_animation_plays_the_motions_loop(character):
     assert all(s.interpolation == "LINEAR" for s in animation.samplers)
     start, end = motion["loop"]["start_frame"], motion["loop"]["end_frame"]
     times = accessor_array(gltf, tracks[(root, "translation")].input)[:, 0]
-    assert np.allclose(times, np.arange(end - start) / motion["fps"], atol=1e-6)
+    assert np.allclose(times, np.arange(end - start + 1) / motion["fps"], atol=1e-6)
     rotations = {b: accessor_array(gltf, tracks[(b, "rotation")].output) for b in range(n)}
     root_translation = accessor_array(gltf, tracks[(root, "translation")].output)
     positions, angles = np.array(motion["positions_m"]), np.array(motion["angles_rad"])
@@ -166,10 +166,14 @@ def test_the_animation_plays_the_motions_loop(character):
             # Box2D's joints stretch a little; the skeleton's hierarchy keeps bones joined.
             tolerance = 1e-5 if b == root else 0.03
             assert world[b][:2, 3] == pytest.approx(proximal + [shift, 0.0], abs=tolerance)
-    # Consecutive keys never turn a bone by more than half a turn (no long-way interpolation).
+    # Consecutive keys never turn a bone by more than half a turn (no long-way interpolation);
+    # the closing key is the first frame's pose, the root advanced by the loop's distance.
     for b in range(n):
         quaternions = rotations[b].astype(float)
         assert (np.sum(quaternions[1:] * quaternions[:-1], axis=1) > 0).all()
+        assert abs(np.dot(quaternions[0], quaternions[-1])) == pytest.approx(1.0, abs=1e-6)
+    assert root_translation[-1] == pytest.approx(root_translation[0] + [motion["loop"]["distance_m"], 0, 0],
+                                                 abs=1e-6)
 
 
 def test_the_same_inputs_give_the_same_bytes(character):

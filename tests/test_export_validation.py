@@ -176,7 +176,7 @@ def test_three_js_loads_the_glb_and_plays_the_walk(node_modules, served, tmp_pat
                                                      [0.0, round(period / 2, 3)], size)
     assert info["clip"] == "walk" and info["skinned"] == 1
     assert info["tracks"] == len(character["skeleton"]["bones"]) + 1
-    assert info["duration"] == pytest.approx(period - 1 / character["motion"]["fps"], abs=1e-3)
+    assert info["duration"] == pytest.approx(period, abs=1e-3)
     # The rest pose looks like the drawing: the silhouette and the colours where it should be.
     mask, colours = expected_rest_view(character, info["frame"], size)
     drawn = drawn_pixels(rest)

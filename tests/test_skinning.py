@@ -117,7 +117,7 @@ def test_a_thin_bone_with_no_vertex_in_its_region_still_gets_its_nearest_vertice
     starts = np.array([[20.0, 50.0], [100.0, 50.0]])
     ends = np.array([[100.0, 50.0], [180.0, 55.0]])
     skin = skin_mesh(vertices, triangles, starts, ends, np.array([1.0, 1.0]))
-    assert np.isfinite(skin.distances).all()
+    assert np.isfinite(skin.distances[:, 1]).sum() > 10
     assert (skin.weights[:, 0][skin.joints[:, 0] == 1] > 0.5).any()
 
 
@@ -201,3 +201,19 @@ def test_skinning_is_deterministic():
     first = skin_mesh(vertices, triangles, starts, ends, widths)
     second = skin_mesh(vertices, triangles, starts, ends, widths)
     assert np.array_equal(first.joints, second.joints) and np.array_equal(first.weights, second.weights)
+
+
+def test_the_search_limit_changes_no_weight():
+    mask, skeleton = two_close_legs()
+    mask[150:160, 150:160] = True
+    vertices, triangles = grid_mesh(mask, 2)
+    starts, ends, widths = bone_arrays(skeleton)
+    sigma = 0.03 * np.ptp(vertices, axis=0).max()
+    full = walking_distances(vertices, triangles, starts, ends, 0.5 * widths)
+    limited = walking_distances(vertices, triangles, starts, ends, 0.5 * widths, sigma)
+    assert np.isinf(limited).sum() > np.isinf(full).sum()  # the limit did cut the search
+    near = np.isfinite(limited)
+    assert np.array_equal(full[near], limited[near])
+    reachable = np.isfinite(full).any(axis=1)
+    for a, b in zip(gaussian_weights(full[reachable], sigma), gaussian_weights(limited[reachable], sigma)):
+        assert np.array_equal(a, b)

@@ -67,7 +67,7 @@ class Skin:
     """Per-vertex skin: ``joints`` (V, 4) bone ids and ``weights`` (V, 4) summing to one per row.
 
     Unused slots have weight 0 and bone id 0. ``distances`` (V, B) are the walking distances
-    in pixels (inf where a bone is not reachable) and ``fallback`` (V,) marks the vertices
+    in pixels (inf where a bone is not reachable, or too far to get a weight) and ``fallback`` (V,) marks the vertices
     whose mesh piece no bone's region touches (they use straight-line distances).
     """
 
@@ -93,11 +93,14 @@ def mesh_edges(triangles: np.ndarray) -> np.ndarray:
     triangles = np.asarray(triangles, dtype=np.int64)
     pairs = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
     pairs.sort(axis=1)
-    return np.unique(pairs, axis=0)
+    # One integer key per pair: np.unique on 1-D keys is ~10x faster than on rows.
+    n = int(pairs.max()) + 1 if len(pairs) else 1
+    keys = np.unique(pairs[:, 0] * n + pairs[:, 1])
+    return np.stack([keys // n, keys % n], axis=1)
 
 
 def walking_distances(vertices: np.ndarray, triangles: np.ndarray, starts: np.ndarray, ends: np.ndarray,
-                      radii: np.ndarray) -> np.ndarray:
+                      radii: np.ndarray, sigma: float | None = None) -> np.ndarray:
     """Walking distance (V, B) in pixels from every vertex to every bone's region over the mesh's edges.
 
     Bone b's region is the set of vertices within ``radii[b]`` of its segment (distance 0).
@@ -105,6 +108,10 @@ def walking_distances(vertices: np.ndarray, triangles: np.ndarray, starts: np.nd
     seeds too, at their straight distance beyond the radius: on a coarse mesh a thin bone's
     segment may pass between vertices. A bone with no seed at all (a stub far from every
     vertex) is seeded by its nearest vertex, likewise. Unreachable pairs are inf.
+
+    With ``sigma`` (px), the search stops where no Gaussian weight of that sigma could reach
+    :data:`MIN_WEIGHT` (see :func:`search_limit`): farther distances are inf, the weights the
+    same, and large meshes take a fraction of the time.
     """
     vertices = np.asarray(vertices, float)
     n_v, n_b = len(vertices), len(starts)
@@ -127,11 +134,31 @@ def walking_distances(vertices: np.ndarray, triangles: np.ndarray, starts: np.nd
     cols = np.concatenate([edges[:, 1], edges[:, 0], *seed_cols])
     costs = np.concatenate([lengths, lengths, *seed_costs])
     graph = coo_matrix((costs, (rows, cols)), shape=(n_v + n_b, n_v + n_b)).tocsr()
+    sources = np.arange(n_v, n_v + n_b)
+    limit = np.inf
+    if sigma is not None:
+        nearest = dijkstra(graph, directed=True, indices=sources, min_only=True)[:n_v]
+        limit = search_limit(nearest, sigma)
     # Directed: a bone's virtual source only leads out, so no path passes through it.
-    distances = dijkstra(graph, directed=True, indices=np.arange(n_v, n_v + n_b))[:, :n_v].T
+    distances = dijkstra(graph, directed=True, indices=sources, limit=limit)[:, :n_v].T
     # The tiny seed cost stands for zero; keep in-region vertices at exactly 0.
     distances[beyond == 0.0] = 0.0
     return distances
+
+
+def search_limit(nearest: np.ndarray, sigma: float) -> float:
+    """The walking distance (px) beyond which no bone gets a kept weight at any vertex.
+
+    A bone at distance d from a vertex whose nearest bone is at d_min has a weight of at
+    most exp(-(d^2 - d_min^2) / (2 sigma^2)) (the nearest bone's kernel is 1), which is below
+    :data:`MIN_WEIGHT` once d^2 > d_min^2 + 2 sigma^2 ln(1 / MIN_WEIGHT). ``nearest`` (V,)
+    holds each vertex's d_min (inf where unreachable: those fall back anyway).
+    """
+    finite = nearest[np.isfinite(nearest)]
+    if len(finite) == 0:
+        return np.inf
+    # A little more than the bound: a weight exactly at MIN_WEIGHT is kept.
+    return float(np.sqrt(finite.max() ** 2 + 2.0 * sigma**2 * np.log(1.0 / MIN_WEIGHT))) * 1.001 + 1e-6
 
 
 def gaussian_weights(distances: np.ndarray, sigma: float, max_influences: int = 4) -> tuple[np.ndarray, np.ndarray]:
@@ -148,6 +175,7 @@ def gaussian_weights(distances: np.ndarray, sigma: float, max_influences: int = 
     with np.errstate(invalid="ignore"):
         kernel = np.exp(-(distances**2 - nearest**2) / (2.0 * sigma**2))
     kernel[~np.isfinite(distances)] = 0.0
+    kernel[kernel < MIN_WEIGHT] = 0.0  # too weak to keep whatever the others (see search_limit)
     # Stable order: by weight descending, then by bone id, so equal inputs give equal outputs.
     order = np.lexsort((np.broadcast_to(np.arange(n_b), (n_v, n_b)), -kernel), axis=1)[:, :k]
     top = np.take_along_axis(kernel, order, axis=1)
@@ -179,7 +207,7 @@ def skin_mesh(vertices: np.ndarray, triangles: np.ndarray, starts: np.ndarray, e
     radii = 0.5 * settings.region_width_ratio * np.asarray(widths, float)
     size = float(np.max(np.ptp(vertices, axis=0)))
     sigma = max(settings.sigma_fraction * size, 1e-6)
-    distances = walking_distances(vertices, triangles, starts, ends, radii)
+    distances = walking_distances(vertices, triangles, starts, ends, radii, sigma)
     # A mesh piece that no bone's region touches (a detached button, a stray stroke) is
     # unreachable from every bone: its vertices use the straight distance to each region.
     fallback = ~np.isfinite(distances).any(axis=1)

@@ -28,8 +28,16 @@ wildcard_constraints:
     seed=r"\d+",
 
 
-# Files of an accepted drawing that the workflow builds, per drawing.
-DRAWING_ARTIFACTS = ["mask.png", "sprite.png", "skeleton.json", "skeleton.png", "fitness.png"]
+# Files of an accepted drawing that the workflow builds, per drawing; "{drawing}"
+# in a name is the drawing's name (its GLB is named after it).
+DRAWING_ARTIFACTS = [
+    "mask.png",
+    "sprite.png",
+    "skeleton.json",
+    "skeleton.png",
+    "fitness.png",
+    "{drawing}.glb",
+]
 
 
 def creature_settings(wildcards):
@@ -63,11 +71,11 @@ def accepted_drawings(wildcards):
 
 def final_targets(wildcards):
     """Every artifact of every accepted drawing."""
-    return expand(
-        "results/{drawing}/{artifact}",
-        drawing=accepted_drawings(wildcards),
-        artifact=DRAWING_ARTIFACTS,
-    )
+    return [
+        f"results/{drawing}/{artifact.format(drawing=drawing)}"
+        for drawing in accepted_drawings(wildcards)
+        for artifact in DRAWING_ARTIFACTS
+    ]
 
 
 def all_character_records(wildcards):

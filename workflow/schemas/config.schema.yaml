@@ -444,3 +444,46 @@ properties:
         maximum: 1
         description: GA mutation probability per gene; null means 1/n for n genes.
         default: null
+  skinning:
+    type: object
+    additionalProperties: false
+    description: Skin weights of the mesh's vertices (scripts/doodlewalk/skinning.py), from the walking distance over the mesh's edges to each bone's drawn region.
+    default: {}
+    properties:
+      sigma_fraction:
+        type: number
+        exclusiveMinimum: 0
+        description: Sigma of the Gaussian kernel of the walking distance, as a fraction of the character's size (the longer side of the mesh's bounding box); larger blends neighbouring bones over a longer stretch.
+        default: 0.03
+      region_width_ratio:
+        type: number
+        exclusiveMinimum: 0
+        description: A bone's region (distance 0) holds the vertices within this times half the bone's drawn width of its segment.
+        default: 1.0
+      max_influences:
+        type: integer
+        minimum: 1
+        maximum: 4
+        description: Most bones moving one vertex (the strongest are kept and renormalised; glTF's JOINTS_0 holds four).
+        default: 4
+  export:
+    type: object
+    additionalProperties: false
+    description: The GLB file (scripts/export_character.py).
+    default: {}
+    properties:
+      alpha_mode:
+        type: string
+        enum: [MASK, BLEND]
+        description: How the sprite's alpha is used. MASK cuts the drawing out at alpha_cutoff (no sorting problems where limbs overlap); BLEND keeps soft edges.
+        default: MASK
+      alpha_cutoff:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: With alpha_mode MASK, texels whose alpha is below this are transparent.
+        default: 0.5
+      unlit:
+        type: boolean
+        description: Mark the material KHR_materials_unlit, so the drawing keeps its colours under any light (viewers without the extension fall back to a rough, non-metallic material).
+        default: true
