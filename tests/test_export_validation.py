@@ -192,3 +192,22 @@ def test_three_js_loads_the_glb_and_plays_the_walk(node_modules, served, tmp_pat
         assert not (pixels[0].any() or pixels[-1].any() or pixels[:, 0].any() or pixels[:, -1].any())
     changed = np.any(np.abs(first.astype(int) - middle.astype(int)) > 40, axis=2)
     assert changed.sum() > 0.05 * drawn_pixels(first).sum()
+
+
+def test_a_real_childs_drawing_validates_and_plays(node_modules, served, tmp_path, shared_drawings):
+    """A real drawing (not generated) through extraction, skeleton, export, the validator and three.js."""
+    photo = shared_drawings / "photos" / "char1_crowned_boy.png"
+    if not photo.exists():
+        pytest.skip(f"{photo} not found")
+    character = study_character("char1_crowned_boy", tmp_path / "boy", photo=photo)
+    character["motion"] = motion_document(character["skeleton"], seed=2, loop=(30, 90), genome_scale=0.5)
+    glb = ec.export_character(character["mesh"], character["skeleton"], character["motion"],
+                              character["sprite_png"])
+    (tmp_path / "boy.glb").write_bytes(glb)
+    issues = json.loads(run_node(node_modules, "validate_glb.js", tmp_path / "boy.glb"))["issues"]
+    assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"][:5]
+    info, (rest, first, middle) = render_in_chromium(node_modules, served, tmp_path, glb, [0.0, 1.0])
+    mask, _ = expected_rest_view(character, info["frame"], 384)
+    drawn = drawn_pixels(rest)
+    assert (drawn & mask).sum() / (drawn | mask).sum() > 0.8
+    assert np.any(np.abs(first.astype(int) - middle.astype(int)) > 40, axis=2).sum() > 0.05 * drawn.sum()

@@ -4,15 +4,18 @@ A vertex's distance to a bone is the *walking* distance over the mesh's edges to
 the bone's drawn region (the vertices within half the bone's drawn width of its
 segment), not the straight-line distance: two legs drawn a few pixels apart are
 far apart on the mesh (the way from one foot to the other goes up through the
-hip), so one leg's vertices never follow the other leg. The distances of all
-bones come from one Dijkstra run per bone over the mesh's edge graph, each
-started from a virtual source joined to the bone's region.
+hip), so one leg's vertices never follow the other leg. The distances come from
+one Dijkstra search per bone over the mesh's edge graph (scipy.sparse.csgraph),
+each started from a virtual source joined to the bone's seeds: the region's
+vertices at distance 0, and the vertices just beyond it (within 0.6 median edge
+lengths) at their straight distance beyond it, so that a thin bone on a coarse
+mesh is seeded too. A search stops where no weight could be kept any more.
 
 Weights are a Gaussian kernel of that distance, exp(-d^2 / (2 sigma^2)), the
-strongest ``max_influences`` (at most four, glTF's JOINTS_0) kept and
-normalised to sum to one. A vertex on a mesh piece that no bone's region
-touches (a separate piece of the drawing) falls back to the straight-line
-distance to each bone's region.
+strongest ``max_influences`` (at most four, glTF's JOINTS_0) kept, weights below
+1e-4 dropped, and normalised to sum to one. A vertex on a mesh piece that no
+bone's region touches (a separate piece of the drawing) falls back to the
+straight-line distance to each bone's region.
 
 Units: pixels of the mesh's frame (the pixel frame of mask.png).
 """
