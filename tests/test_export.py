@@ -233,3 +233,21 @@ def test_the_command_line_writes_the_glb_from_files(tmp_path, character):
     gltf = pygltflib.GLTF2.load_from_bytes((tmp_path / "stick.glb").read_bytes())
     assert gltf.animations[0].name == "walk"
     assert len(accessor_array(gltf, gltf.meshes[0].primitives[0].attributes.POSITION)) == len(mesh["vertices_px"])
+
+
+def test_a_bone_turning_past_half_a_turn_is_unwrapped_not_sent_the_long_way(character):
+    skeleton, motion = character["skeleton"], character["motion"]
+    rest = ec.rest_pose(skeleton, np.asarray(motion["origin_px"]), skeleton["pixels_per_metre"])
+    angles = np.array(motion["angles_rad"])
+    start, end = motion["loop"]["start_frame"], motion["loop"]["end_frame"]
+    own_steps = np.diff(np.unwrap(angles[start:end, skeleton["root_bone"]]))
+    frames = np.arange(len(angles))
+    spin = 0.4 * frames  # the root rolls 0.4 rad per frame, given wrapped to [-pi, pi) as a recorder might
+    angles = np.angle(np.exp(1j * (angles + spin[:, None])))
+    spun = dict(motion, angles_rad=angles.tolist())
+    _, _, local = ec.loop_tracks(spun, rest)
+    root = skeleton["root_bone"]
+    steps = np.diff(local[:-1, root])
+    assert np.allclose(steps, own_steps + 0.4, atol=1e-9)  # on by 0.4 rad a key, never back by 2 pi - 0.4
+    others = [b for b in range(len(skeleton["bones"])) if b != root]
+    assert np.abs(np.diff(local[:, others], axis=0)).max() < np.pi  # children turn with their parent
