@@ -90,9 +90,12 @@ def export_settings_from(given: Mapping[str, Any] | None) -> ExportSettings:
 
 
 def check_motion(motion: Mapping[str, Any], n_bones: int, source: str | Path) -> None:
-    """Check what the export needs of motion.json; raise ArtifactError naming ``source``."""
-    if (artifacts.SCHEMAS / "motion.schema.yaml").exists():
-        artifacts.validate(motion, "motion", source)
+    """Check what the export needs of motion.json; raise ArtifactError naming ``source``.
+
+    The motion stage's reader validates the document against its schema; this checks what
+    the export relies on: the frames match the skeleton's bones, the loop has two frames or
+    more inside them.
+    """
     missing = [k for k in ("format", "fps", "positions_m", "angles_rad", "loop", "origin_px",
                            "pixels_per_metre", "chosen_seed", "drawing") if k not in motion]
     if missing:
@@ -259,6 +262,20 @@ def z_quaternions(angles: np.ndarray) -> np.ndarray:
     return np.stack([zeros, zeros, np.sin(half), np.cos(half)], axis=-1)
 
 
+def counter_clockwise(triangles: np.ndarray, positions: np.ndarray) -> tuple[np.ndarray, int]:
+    """Triangles (T, 3) reordered where needed to turn counter-clockwise seen from +z; and how many were.
+
+    glTF's front faces are counter-clockwise; the mesh's are by contract, and a clockwise one
+    (which would show its back to a viewer in front of the drawing) is turned round.
+    """
+    a, b, c = (positions[triangles[:, i], :2] for i in range(3))
+    cross = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]
+    clockwise = cross < 0
+    fixed = triangles.copy()
+    fixed[clockwise] = triangles[clockwise][:, [0, 2, 1]]
+    return fixed, int(clockwise.sum())
+
+
 def float32_weights(weights: np.ndarray) -> np.ndarray:
     """Weights as float32 whose rows sum to 1 in float32 (the rounding put on each row's largest)."""
     w32 = np.asarray(weights, float).astype(np.float32)
@@ -364,7 +381,10 @@ def build_gltf(mesh: Mapping[str, Any], skeleton: Mapping[str, Any], motion: Map
         JOINTS_0=blob.accessor(np.where(weights32 > 0, skin.joints, 0), "VEC4", joint_type, ARRAY_BUFFER),
         WEIGHTS_0=blob.accessor(weights32, "VEC4", FLOAT, ARRAY_BUFFER),
     )
-    indices = blob.accessor(triangles.reshape(-1), "SCALAR", index_type, ELEMENT_ARRAY_BUFFER)
+    front_faces, turned = counter_clockwise(triangles, positions)
+    if turned:
+        LOG.warning("%d of %d triangles were clockwise in the world frame; turned round", turned, len(triangles))
+    indices = blob.accessor(front_faces.reshape(-1), "SCALAR", index_type, ELEMENT_ARRAY_BUFFER)
     gltf.meshes = [pygltflib.Mesh(name=str(skeleton["drawing"]), primitives=[
         pygltflib.Primitive(attributes=attributes, indices=indices, material=0, mode=4)])]
 
@@ -451,7 +471,9 @@ def export_files(mesh_path, skeleton_path, motion_path, sprite_path, output_path
     from doodlewalk import mesh_format
 
     skeleton = artifacts.read_skeleton(skeleton_path)
-    motion = artifacts.read_json(motion_path)
+    # The motion stage's validating reader (schema + frame shapes), where it is merged.
+    read_motion = getattr(artifacts, "read_motion", artifacts.read_json)
+    motion = read_motion(motion_path)
     mesh = mesh_format.read_mesh(mesh_path)
     sprite_png = Path(sprite_path).read_bytes()
     data = export_character(

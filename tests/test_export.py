@@ -251,3 +251,12 @@ def test_a_bone_turning_past_half_a_turn_is_unwrapped_not_sent_the_long_way(char
     assert np.allclose(steps, own_steps + 0.4, atol=1e-9)  # on by 0.4 rad a key, never back by 2 pi - 0.4
     others = [b for b in range(len(skeleton["bones"])) if b != root]
     assert np.abs(np.diff(local[:, others], axis=0)).max() < np.pi  # children turn with their parent
+
+
+def test_clockwise_triangles_are_turned_to_face_the_viewer(character):
+    mesh = dict(character["mesh"], triangles=character["mesh"]["triangles"][:, [0, 2, 1]])
+    data = ec.export_character(mesh, character["skeleton"], character["motion"], character["sprite_png"])
+    gltf = pygltflib.GLTF2.load_from_bytes(data)
+    primitive = gltf.meshes[0].primitives[0]
+    triangles = accessor_array(gltf, primitive.indices).reshape(-1, 3)
+    assert np.array_equal(triangles, character["mesh"]["triangles"])
