@@ -92,7 +92,7 @@ def export_settings_from(given: Mapping[str, Any] | None) -> ExportSettings:
 def check_motion(motion: Mapping[str, Any], n_bones: int, source: str | Path) -> None:
     """Check what the export needs of motion.json; raise ArtifactError naming ``source``.
 
-    The motion stage's reader validates the document against its schema; this checks what
+    ``artifacts.read_motion`` validates the document against its schema; this checks what
     the export relies on: the frames match the skeleton's bones, the loop has two frames or
     more inside them.
     """
@@ -471,9 +471,7 @@ def export_files(mesh_path, skeleton_path, motion_path, sprite_path, output_path
     from doodlewalk import mesh_format
 
     skeleton = artifacts.read_skeleton(skeleton_path)
-    # The motion stage's validating reader (schema + frame shapes), where it is merged.
-    read_motion = getattr(artifacts, "read_motion", artifacts.read_json)
-    motion = read_motion(motion_path)
+    motion = artifacts.read_motion(motion_path)
     mesh = mesh_format.read_mesh(mesh_path)
     sprite_png = Path(sprite_path).read_bytes()
     data = export_character(

@@ -7,6 +7,7 @@ import jsonschema
 import pytest
 import yaml
 
+import choose_motion
 import export_character
 import extract_drawing
 import skeletonize_drawing
@@ -32,6 +33,7 @@ def dataclass_defaults(cls):
         ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
+        ("motion", dataclass_defaults(choose_motion.MotionSettings)),
         ("skinning", dataclass_defaults(skinning.SkinningSettings)),
         ("export", dataclass_defaults(export_character.ExportSettings)),
     ],
@@ -40,7 +42,7 @@ def test_schema_defaults_are_the_code_defaults(section, code_defaults):
     assert schema_defaults(section) == code_defaults
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution", "skinning", "export"])
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution", "motion", "skinning", "export"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

@@ -36,6 +36,7 @@ DRAWING_ARTIFACTS = [
     "skeleton.json",
     "skeleton.png",
     "fitness.png",
+    "motion.json",
     "{drawing}.glb",
 ]
 
