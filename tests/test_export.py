@@ -207,6 +207,12 @@ def test_blend_mode_and_lit_material_are_options(character):
     assert not gltf.extensionsUsed
 
 
+def test_the_test_motion_follows_the_motion_stages_schema(character):
+    from doodlewalk import artifacts
+
+    artifacts.validate_motion(character["motion"], "test motion")
+
+
 def test_the_private_obj_reader_reads_what_the_contract_writes(tmp_path, character):
     write_obj(tmp_path / "mesh.obj", character["mesh"])
     back = read_obj(tmp_path / "mesh.obj")
@@ -220,13 +226,13 @@ def test_the_private_obj_reader_reads_what_the_contract_writes(tmp_path, charact
 def test_the_command_line_writes_the_glb_from_files(tmp_path, character):
     import json
 
-    from doodlewalk import mesh_format
+    from doodlewalk import artifacts, mesh_format
 
     mesh = character["mesh"]
     mesh_format.write_mesh(tmp_path / "mesh.obj", mesh["vertices_px"], mesh["uv"], mesh["triangles"],
                            mesh["drawing"], mesh["texture_size"])
     (tmp_path / "skeleton.json").write_text(json.dumps(character["skeleton"]))
-    (tmp_path / "motion.json").write_text(json.dumps(character["motion"]))
+    artifacts.write_motion(tmp_path / "motion.json", character["motion"])
     (tmp_path / "sprite.png").write_bytes(character["sprite_png"])
     ec.main([str(tmp_path / name) for name in ("mesh.obj", "skeleton.json", "motion.json", "sprite.png",
                                                "stick.glb")])
