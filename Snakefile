@@ -19,6 +19,7 @@ include: "workflow/rules/skeleton.smk"
 include: "workflow/rules/evolution.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/motion.smk"
+include: "workflow/rules/export.smk"
 
 
 rule all:

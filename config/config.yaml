@@ -202,3 +202,17 @@ motion:
   weight_distance: 1.0
   weight_periodicity: 1.0
   weight_pose: 1.0
+
+skinning:
+  # Each vertex follows at most four bones, weighted by a Gaussian of its walking
+  # distance over the mesh to each bone (two legs drawn close together stay apart);
+  # sigma is 3 % of the character's size.
+  sigma_fraction: 0.03
+  region_width_ratio: 1.0
+  max_influences: 4
+
+export:
+  # The GLB's material: the sprite cut out at alpha 0.5, double-sided, unlit.
+  alpha_mode: MASK
+  alpha_cutoff: 0.5
+  unlit: true
