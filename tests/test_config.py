@@ -8,9 +8,11 @@ import pytest
 import yaml
 
 import choose_motion
+import export_character
 import extract_drawing
 import skeletonize_drawing
-from doodlewalk import creature
+import triangulate_drawing
+from doodlewalk import creature, skinning
 
 REPO = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -30,16 +32,20 @@ def dataclass_defaults(cls):
     [
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
         ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
+        ("mesh", dataclass_defaults(triangulate_drawing.MeshSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
         ("motion", dataclass_defaults(choose_motion.MotionSettings)),
+        ("skinning", dataclass_defaults(skinning.SkinningSettings)),
+        ("export", dataclass_defaults(export_character.ExportSettings)),
     ],
 )
 def test_schema_defaults_are_the_code_defaults(section, code_defaults):
     assert schema_defaults(section) == code_defaults
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution", "motion"])
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "mesh", "physics", "evolution", "motion", "skinning",
+                                     "export"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

@@ -12,6 +12,7 @@ import yaml
 from PIL import Image
 
 from doodlewalk import artifacts
+from doodlewalk.mesh_format import read_mesh
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -78,6 +79,11 @@ def test_good_drawings_have_every_artifact(small_run):
         assert (folder / "fitness.png").stat().st_size > 0
         motion = artifacts.read_motion(folder / "motion.json")
         assert [s["seed"] for s in motion["seeds"]] == config["seeds"] and motion["bones"] == len(skeleton["bones"])
+        mesh = read_mesh(folder / "mesh.obj")
+        assert mesh["drawing"] == name and len(mesh["triangles"]) > 0
+        centres = mesh["vertices_px"][mesh["triangles"]].mean(axis=1)
+        assert mask[centres[:, 1].astype(int), centres[:, 0].astype(int)].mean() > 0.95
+        assert (folder / "mesh.png").stat().st_size > 0
         for seed in config["seeds"]:
             with np.load(folder / f"seed{seed}" / "genome.npz") as genome:
                 assert len(genome["best_fitness"]) == config["evolution"]["generations"]
