@@ -79,9 +79,11 @@ def bad_run(tmp_path_factory):
 
 
 def folder_files(clone, name):
-    """Every file of one drawing's results folder, relative to it."""
+    """Every file of one drawing's results folder, relative to it; a file named after the drawing
+    (``{drawing}.glb``) is listed as ``{drawing}`` plus its suffix, so folders compare across drawings."""
     folder = clone / "results" / name
-    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
+    return sorted(str(p.relative_to(folder).with_name("{drawing}" + p.suffix) if p.stem == name
+                      else p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
 
 
 @pytest.mark.parametrize("maker", list(REFUSED), ids=lambda m: m.__name__)

@@ -11,7 +11,6 @@ Logs (timestamps), benchmarks (timings) and ``.snakemake/`` (Snakemake's own
 records) are not artifacts and differ between runs.
 """
 
-import re
 import shutil
 
 import numpy as np
@@ -75,19 +74,13 @@ def test_another_copy_in_another_folder_gives_the_same_bytes(reference, tmp_path
     assert differences(artifacts(clone), reference[1]) == []
 
 
-def workflow_rules(clone):
-    listing = snakemake(clone, "--list-rules", "--configfile", "test-config.yaml")
-    assert listing.returncode == 0, listing.stderr[-3000:]
-    return set(re.findall(r"^([a-z_]+)$", listing.stdout, re.M))
-
-
 def job_started(clone, rule):
     """True once Snakemake has started a job of ``rule`` (it creates the rule's log folder)."""
     return lambda: (clone / "logs" / rule).is_dir()
 
 
-def evolution_midway(clone):
-    """True once an evolution has checkpointed a generation (and has more to run)."""
+def evolution_midway(clone, rule):
+    """True once an evolution (a job of ``rule``) has checkpointed a generation and has more to run."""
     return lambda: any((clone / "results").glob("*/seed*/evolution.checkpoint.npz"))
 
 
@@ -95,7 +88,7 @@ KILL_POINTS = {
     "extraction": ("extract_drawing", job_started),
     "evolution": ("evolve_controller", evolution_midway),
     "motion": ("choose_motion", job_started),
-    "export": ("export", job_started),  # the first rule whose name starts with export_ (the GLB stage)
+    "export": ("export_character", job_started),
 }
 
 
@@ -103,13 +96,7 @@ KILL_POINTS = {
 def test_sigkill_then_rerun_gives_the_same_bytes(reference, tmp_path_factory, stage):
     clone = prepared_copy(tmp_path_factory.mktemp(f"killed-{stage}") / "doodlewalk")
     rule, condition = KILL_POINTS[stage]
-    if stage == "export":
-        exports = sorted(r for r in workflow_rules(clone) if r.startswith("export"))
-        if not exports:
-            pytest.skip("this workflow has no export stage yet")
-        rule = exports[0]
-    killed = run_and_kill(clone, ("-j2", "--configfile", "test-config.yaml"), condition(clone, rule)
-                          if condition is job_started else condition(clone))
+    killed = run_and_kill(clone, ("-j2", "--configfile", "test-config.yaml"), condition(clone, rule))
     assert killed, f"the run ended before the kill point ({stage})"
     assert (clone / ".snakemake" / "locks").is_dir() and any((clone / ".snakemake" / "locks").iterdir()), \
         "a SIGKILLed run leaves Snakemake's lock behind"
