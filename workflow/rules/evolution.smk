@@ -14,8 +14,9 @@ rule evolve_controller:
     conda:
         "../envs/doodlewalk.yaml"
     threads: 2
+    # Measured: about 160 MB for two processes at population 8, 250 MB at 100.
     resources:
-        mem_mb=2000,
+        mem_mb=1000,
         runtime=30,
     params:
         settings=creature_settings,
@@ -35,11 +36,13 @@ rule plot_fitness:
         ),
     log:
         "logs/plot_fitness/{drawing}.log",
+    benchmark:
+        "benchmarks/plot_fitness/{drawing}.tsv"
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     script:
         "../../scripts/plot_fitness.py"

@@ -14,6 +14,7 @@ checkpoint find_character:
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1
+    # Measured: 0.2 GB for a 12-megapixel photo, 0.9 GB at max_megapixels (64).
     resources:
         mem_mb=1500,
         runtime=5,

@@ -16,8 +16,9 @@ rule skeletonize_drawing:
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1
+    # Measured: 0.2 GB for a 12-megapixel mask, 0.5 GB at extraction's 64-megapixel limit.
     resources:
-        mem_mb=1500,
+        mem_mb=1000,
         runtime=5,
     params:
         settings=lookup(dpath="skeleton", within=config),
