@@ -173,7 +173,7 @@ def test_slurm_run_succeeds_through_sbatch(slurm_run):
     assert len(jobs) == len(logs), (len(jobs), len(logs))
 
 
-def test_slurm_artifacts_equal_the_local_run(local_run, slurm_run):
+def test_slurm_artifacts_equal_the_local_run(slurm_run, local_run):
     slurm_work, _ = slurm_run
     local, on_cluster = artifacts(local_run), artifacts(slurm_work)
     assert any(name.endswith("genome.npz") for name in local)
