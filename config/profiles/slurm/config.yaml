@@ -27,7 +27,8 @@ retries: 1
 rerun-incomplete: true
 # A drawing that fails does not stop the others.
 keep-going: true
-# The checkpoint (find_character) and the small jobs run on the cluster too.
+# No rule is local: every job, the find_character checkpoint included, is a
+# SLURM job; Snakemake itself runs on the login node and needs one core there.
 local-cores: 1
 # Job states: the plugin asks sacct (SLURM's accounting database) by default.
 # On a cluster without slurmdbd, ask squeue instead (needs MinJobAge >= 120 s
