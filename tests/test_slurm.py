@@ -14,6 +14,7 @@ import re
 import shutil
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -173,12 +174,34 @@ def test_slurm_run_succeeds_through_sbatch(slurm_run):
     assert len(jobs) == len(logs), (len(jobs), len(logs))
 
 
+# A genome that still stores its own wall time (the one exception README's "Results" allowed)
+# is compared member by member without it; a genome without that member is compared whole.
+TIMING_MEMBERS = {"wall_time_s.npy"}
+
+
+def same_but_timing(first: Path, second: Path) -> bool:
+    """Whether two genome archives hold byte-identical members, timing members aside."""
+    with zipfile.ZipFile(first) as a, zipfile.ZipFile(second) as b:
+        names = [info.filename for info in a.infolist()]
+        if names != [info.filename for info in b.infolist()] or not TIMING_MEMBERS & set(names):
+            return False
+        return all(a.read(name) == b.read(name) for name in names if name not in TIMING_MEMBERS)
+
+
 def test_slurm_artifacts_equal_the_local_run(slurm_run, local_run):
     slurm_work, _ = slurm_run
     local, on_cluster = artifacts(local_run), artifacts(slurm_work)
     assert any(name.endswith("genome.npz") for name in local)
     assert sorted(on_cluster) == sorted(local)
-    differing = [name for name in local if local[name] != on_cluster[name]]
+    differing = [
+        name
+        for name in local
+        if local[name] != on_cluster[name]
+        and not (
+            name.endswith("genome.npz")
+            and same_but_timing(local_run / "results" / name, slurm_work / "results" / name)
+        )
+    ]
     assert not differing, f"artifacts differ between the local and the SLURM run: {differing}"
 
 
