@@ -155,3 +155,23 @@ evolution:
   ga_blx_alpha: 0.1
   ga_mutation_sigma: 0.1
   ga_mutation_probability: null
+
+preview:
+  # Frames of 480 x 360 pixels (even sides, for H.264) at 25 frames per second
+  # (a GIF's delays are whole centiseconds), drawn at twice the size and
+  # averaged down (anti-aliasing).
+  width_px: 480
+  height_px: 360
+  fps: 25
+  supersample: 2
+  # Three loops of the walk in a row, so the distance covered shows, but never
+  # more than 12 s (at least one loop).
+  loops: 3
+  max_seconds: 12.0
+  # Border around everything the character reaches (fraction of its extent).
+  margin_fraction: 0.08
+  # A light paper page and a pencil-grey ground line with hatch marks.
+  background: "#f6f1e7"
+  ground_colour: "#6b6258"
+  # H.264 quality of the MP4 (lower: better and larger).
+  mp4_crf: 20

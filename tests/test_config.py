@@ -8,6 +8,7 @@ import pytest
 import yaml
 
 import extract_drawing
+import render_preview
 import skeletonize_drawing
 from doodlewalk import creature
 
@@ -31,13 +32,14 @@ def dataclass_defaults(cls):
         ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
+        ("preview", dataclass_defaults(render_preview.PreviewSettings)),
     ],
 )
 def test_schema_defaults_are_the_code_defaults(section, code_defaults):
     assert schema_defaults(section) == code_defaults
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution"])
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution", "preview"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

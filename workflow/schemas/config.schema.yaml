@@ -444,3 +444,66 @@ properties:
         maximum: 1
         description: GA mutation probability per gene; null means 1/n for n genes.
         default: null
+  preview:
+    type: object
+    additionalProperties: false
+    description: The preview GIF and MP4 rendered from each character's GLB (scripts/render_preview.py).
+    default: {}
+    properties:
+      width_px:
+        type: integer
+        minimum: 64
+        maximum: 3840
+        multipleOf: 2
+        description: Width of the preview's frames, in pixels (even, as H.264's yuv420p needs).
+        default: 480
+      height_px:
+        type: integer
+        minimum: 64
+        maximum: 2160
+        multipleOf: 2
+        description: Height of the preview's frames, in pixels (even).
+        default: 360
+      fps:
+        type: integer
+        enum: [10, 20, 25, 50]
+        description: Frames per second of the GIF and the MP4 (a divisor of 100, since a GIF's frame delays are whole centiseconds).
+        default: 25
+      loops:
+        type: integer
+        minimum: 1
+        description: Loops of the walk played in a row, so the distance covered shows (fewer when they would last longer than max_seconds).
+        default: 3
+      max_seconds:
+        type: number
+        exclusiveMinimum: 0
+        description: Longest preview, in seconds; at least one whole loop is always played.
+        default: 12.0
+      supersample:
+        type: integer
+        minimum: 1
+        maximum: 4
+        description: The frames are drawn at this many times their size and averaged down (anti-aliasing); 1 turns it off.
+        default: 2
+      margin_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Empty border around everything the character reaches during the preview, as a fraction of its larger extent.
+        default: 0.08
+      background:
+        type: string
+        pattern: "^#[0-9a-fA-F]{6}$"
+        description: Colour of the page behind the character, as `#rrggbb`.
+        default: "#f6f1e7"
+      ground_colour:
+        type: string
+        pattern: "^#[0-9a-fA-F]{6}$"
+        description: Colour of the ground line (world y = 0) and its scrolling hatch marks, as `#rrggbb`.
+        default: "#6b6258"
+      mp4_crf:
+        type: integer
+        minimum: 0
+        maximum: 51
+        description: H.264 constant rate factor of the MP4 (lower is better and larger; 18 to 23 look clean).
+        default: 20
