@@ -13,14 +13,16 @@ with pencil hatch marks on it, scrolls by. A fixed camera framing a few loops wo
 character that travels far to a fraction of the frame; tracking at constant speed keeps it as
 large as the frame allows whatever the distance, the marks scrolling by show how far and how
 fast it goes, and the surge and lag of each step (the root's motion relative to its mean)
-stay visible, which following the root exactly would hide. The hatch spacing divides the
-distance covered in the file, so the GIF's own loop has no seam either.
+stay visible, which following the root exactly would hide.
 
 **Loops.** The GLB's animation covers one loop of the walk with root motion (the root's
-translation advances ``loop_distance_m`` per loop, ``asset.extras``); the preview plays
-``loops`` of them in a row, with the root advanced by the loop's distance each time, as a
-player that loops the clip with root motion does. Between the clip's last key and its end
-(``period_s``) the pose is interpolated back to the first key, so the seam is smooth.
+translation advances ``loop_distance_m`` per loop, ``asset.extras``); the preview plays loops
+in a row with the root advanced by the loop's distance each time, as a player that loops the
+clip with root motion does. Between the clip's last key and its end (``period_s``) the pose is
+interpolated back to the first key, so the seam is smooth. After one loop the character, the
+camera and the hatch marks (their spacing divides the loop's distance) are where they started,
+so the GIF holds exactly one loop (the viewer repeats it forever, and it stays small) and the
+MP4 ``loops`` loops (a video player plays it once).
 
 Units: world positions in metres, times in seconds, angles in radians (quaternions x, y, z, w
 as in glTF), image coordinates in pixels (x right, y down).
@@ -50,6 +52,9 @@ log = logging.getLogger("render_preview")
 
 # OpenCV's fixed-point polygon coordinates: 4 fractional bits.
 SUBPIXEL_BITS = 4
+# Texels of edge colour added around the texture, so sampling at its rim behaves like glTF's
+# CLAMP_TO_EDGE while everything beyond the pad is transparent.
+TEXTURE_PAD = 2
 
 
 @dataclass(frozen=True)
@@ -580,17 +585,21 @@ class Camera:
         return np.stack([x, y], -1)
 
 
-def frame_times(period_s: float, settings: PreviewSettings) -> np.ndarray:
-    """Times (s) of the preview's frames: whole loops, as many as ``loops`` within ``max_seconds``.
+def frames_per_loop(period_s: float, fps: int) -> int:
+    """Frames of one loop: the nearest whole number to period x fps (at least 2)."""
+    return max(2, int(round(period_s * fps)))
 
-    The frame count is the nearest whole number to duration x fps and the frames are spread evenly
-    over the whole loops, so the file loops without a seam (its speed differs from real time by
-    under half a frame over the whole preview).
-    """
-    loops = max(1, min(settings.loops, int(settings.max_seconds // period_s)))
-    duration = loops * period_s
-    count = max(2, int(round(duration * settings.fps)))
-    return np.arange(count) * (duration / count)
+
+def loop_times(period_s: float, fps: int) -> np.ndarray:
+    """Times (s) of one loop's frames, spread evenly over the loop, so whole loops repeat without a
+    seam (the preview plays under half a frame per loop faster or slower than real time)."""
+    count = frames_per_loop(period_s, fps)
+    return np.arange(count) * (period_s / count)
+
+
+def mp4_loops(period_s: float, settings: PreviewSettings) -> int:
+    """Loops in the MP4: ``loops``, fewer when they would last longer than ``max_seconds``, at least one."""
+    return max(1, min(settings.loops, int(settings.max_seconds // period_s)))
 
 
 def frame_camera(vertices: np.ndarray, times_s: np.ndarray, speed_m_s: float, settings: PreviewSettings) -> Camera:
@@ -611,12 +620,18 @@ def frame_camera(vertices: np.ndarray, times_s: np.ndarray, speed_m_s: float, se
     return Camera(scale, left, top, speed_m_s, settings.width_px, settings.height_px)
 
 
-def ground_spacing_m(camera: Camera, travel_m: float) -> float:
-    """Distance between hatch marks (m): about an eighth of the view, dividing ``travel_m`` evenly
-    so that the marks are where they started when the preview loops."""
+def ground_spacing_m(camera: Camera, loop_distance_m: float) -> float:
+    """Distance between the ground's hatch marks (m): about an eighth of the view, and a whole
+    fraction of the loop's distance, so that after one loop the marks look as they did (the camera
+    moves by the loop's distance) and the GIF and MP4 repeat without a seam. A loop shorter than an
+    eighth of the nominal spacing leaves the marks at the nominal spacing (a jump of under 1/64 of
+    the view at each seam)."""
     nominal = camera.width_px / camera.scale_px_per_m / 8.0
-    count = round(abs(travel_m) / nominal)
-    return abs(travel_m) / count if count >= 1 else nominal
+    distance = abs(loop_distance_m)
+    count = round(distance / nominal)
+    if count >= 1:
+        return distance / count
+    return distance if distance >= nominal / 8.0 else nominal
 
 
 def draw_ground(canvas: np.ndarray, camera: Camera, time_s: float, spacing_m: float, supersample: int,
@@ -651,7 +666,8 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def prepare_texture(character: SkinnedCharacter, canvas_px_per_m: float) -> np.ndarray:
     """The texture as premultiplied RGBA uint8, with the alpha mode applied, shrunk (area average)
-    to about the size it appears on the canvas so that bilinear sampling does not alias."""
+    to about the size it appears on the canvas so that bilinear sampling does not alias, and
+    padded by TEXTURE_PAD texels of its edge colour."""
     texture = character.texture.astype(np.float32)
     if character.alpha_mode == "OPAQUE":
         texture[..., 3] = 255.0
@@ -670,7 +686,8 @@ def prepare_texture(character: SkinnedCharacter, canvas_px_per_m: float) -> np.n
         if factor < 0.9:
             size = (max(1, round(width * factor)), max(1, round(height * factor)))
             texture = cv2.resize(texture, size, interpolation=cv2.INTER_AREA)
-    return np.clip(texture + 0.5, 0, 255).astype(np.uint8)
+    texture = np.clip(texture + 0.5, 0, 255).astype(np.uint8)
+    return cv2.copyMakeBorder(texture, TEXTURE_PAD, TEXTURE_PAD, TEXTURE_PAD, TEXTURE_PAD, cv2.BORDER_REPLICATE)
 
 
 def barycentric_affines(screen: np.ndarray) -> np.ndarray:
@@ -710,14 +727,14 @@ def draw_character(canvas: np.ndarray, canvas_xy: np.ndarray, triangles: np.ndar
     local = canvas_xy - [x0, y0]
     ids = np.full((y1 - y0, x1 - x0), -1, np.int32)
     fixed = np.round(local * (1 << SUBPIXEL_BITS)).astype(np.int32)[triangles]
-    for index in range(len(triangles)):
-        cv2.fillConvexPoly(ids, fixed[index], index, cv2.LINE_8, SUBPIXEL_BITS)
+    for index, corners in enumerate(fixed):
+        cv2.fillConvexPoly(ids, corners, index, cv2.LINE_8, SUBPIXEL_BITS)
     inside = np.flatnonzero(ids.ravel() >= 0)
     if len(inside) == 0:
         return
     owner = np.take(ids.ravel(), inside)
     rows, cols = np.divmod(inside, x1 - x0)
-    tex_h, tex_w = texture.shape[:2]
+    tex_h, tex_w = texture.shape[0] - 2 * TEXTURE_PAD, texture.shape[1] - 2 * TEXTURE_PAD
     texel = uv[triangles] * [tex_w, tex_h] - 0.5  # (T, 3, 2), texel centres at integers
     # One table row per triangle, gathered once per pixel: barycentric affine, corner 0's texel and
     # the texel edges to corners 1 and 2.
@@ -732,37 +749,33 @@ def draw_character(canvas: np.ndarray, canvas_xy: np.ndarray, triangles: np.ndar
     total = np.maximum(b1 + b2, 1.0)
     b1 /= total
     b2 /= total
-    count = len(inside)
-    block = 1024  # remap's maps must stay below 32767 pixels a side
-    padded = -(-count // block) * block
-    map_x = np.full(padded, -4.0, np.float32)
-    map_y = np.full(padded, -4.0, np.float32)
-    map_x[:count] = per_pixel[:, 6] + b1 * per_pixel[:, 8] + b2 * per_pixel[:, 10]
-    map_y[:count] = per_pixel[:, 7] + b1 * per_pixel[:, 9] + b2 * per_pixel[:, 11]
-    sample = cv2.remap(texture, map_x.reshape(-1, block), map_y.reshape(-1, block), cv2.INTER_LINEAR,
-                       borderMode=cv2.BORDER_REPLICATE).reshape(-1, 4)[:count]
-    pixels = canvas.reshape(-1, 3)  # a view: the canvas is contiguous
-    where = (rows + y0) * width + (cols + x0)
-    behind = np.take(pixels, where, axis=0).astype(np.float32)
-    alpha = sample[:, 3:4].astype(np.float32) * (1.0 / 255.0)
-    pixels[where] = np.clip(sample[:, :3] + behind * (1.0 - alpha) + 0.5, 0, 255).astype(np.uint8)
+    shape = ids.shape
+    map_x = np.full(shape, -1000.0, np.float32)  # far outside the texture: transparent
+    map_y = np.full(shape, -1000.0, np.float32)
+    map_x.ravel()[inside] = per_pixel[:, 6] + b1 * per_pixel[:, 8] + b2 * per_pixel[:, 10] + TEXTURE_PAD
+    map_y.ravel()[inside] = per_pixel[:, 7] + b1 * per_pixel[:, 9] + b2 * per_pixel[:, 11] + TEXTURE_PAD
+    sample = cv2.remap(texture, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+    # Premultiplied "over": canvas = sample + canvas * (1 - alpha), in 8-bit arithmetic.
+    region = canvas[y0:y1, x0:x1]
+    through = cv2.merge([255 - sample[..., 3]] * 3)
+    region[:] = cv2.add(sample[..., :3], cv2.multiply(region, through, scale=1.0 / 255.0))
 
 
 def render_frames(character: SkinnedCharacter, settings: PreviewSettings,
                   times_s: np.ndarray | None = None) -> tuple[list[np.ndarray], Camera, np.ndarray]:
     """Render the walk: RGB uint8 frames (height_px, width_px, 3), the camera and the frame times (s).
 
-    The camera and the ground's marks are those of the whole preview (:func:`frame_times`), whatever
-    ``times_s`` asks for (default: the preview's frames), so any moment renders as in the preview.
+    ``times_s`` defaults to one loop (:func:`loop_times`). The camera and the ground's marks are the
+    preview's (framing one loop, which frames every loop: the camera moves with the loop), whatever
+    ``times_s`` asks for, so any moment renders as it appears in the preview.
     """
-    preview_times = frame_times(character.period_s, settings)
-    times_s = preview_times if times_s is None else np.asarray(times_s, np.float64)
+    one_loop = loop_times(character.period_s, settings.fps)
+    times_s = one_loop if times_s is None else np.asarray(times_s, np.float64)
     speed = character.loop_offset_m[0] / character.period_s
-    framing = skin_vertices(character, node_globals(character, preview_times))
-    camera = frame_camera(framing, preview_times, speed, settings)
-    duration = len(preview_times) * (preview_times[1] - preview_times[0])
-    vertices = framing if times_s is preview_times else skin_vertices(character, node_globals(character, times_s))
-    return _draw_frames(character, vertices, times_s, camera, settings, speed * duration), camera, times_s
+    framing = skin_vertices(character, node_globals(character, one_loop))
+    camera = frame_camera(framing, one_loop, speed, settings)
+    vertices = framing if times_s is one_loop else skin_vertices(character, node_globals(character, times_s))
+    return _draw_frames(character, vertices, times_s, camera, settings, character.loop_offset_m[0]), camera, times_s
 
 
 def render_rest_pose(character: SkinnedCharacter, settings: PreviewSettings) -> tuple[np.ndarray, Camera]:
@@ -772,7 +785,8 @@ def render_rest_pose(character: SkinnedCharacter, settings: PreviewSettings) -> 
     return _draw_frames(character, vertices, np.zeros(1), camera, settings, 0.0)[0], camera
 
 
-def _draw_frames(character, vertices, times_s, camera: Camera, settings: PreviewSettings, travel_m: float) -> list:
+def _draw_frames(character, vertices, times_s, camera: Camera, settings: PreviewSettings,
+                 loop_distance_m: float) -> list:
     s = settings.supersample
     background = parse_colour(settings.background)
     ground = parse_colour(settings.ground_colour)
@@ -786,7 +800,7 @@ def _draw_frames(character, vertices, times_s, camera: Camera, settings: Preview
     texture = prepare_texture(character, camera.scale_px_per_m * s)
     order = draw_order(character)
     triangles = character.triangles[order]
-    spacing = ground_spacing_m(camera, travel_m)
+    spacing = ground_spacing_m(camera, loop_distance_m)
     frames = []
     for frame, time_s in enumerate(times_s):
         canvas = page.copy()
@@ -846,15 +860,20 @@ def write_mp4(path: str | Path, frames: list[np.ndarray], fps: int, crf: int) ->
 
 def render_preview(glb_path: str | Path, gif_path: str | Path, mp4_path: str | Path,
                    settings: PreviewSettings) -> dict:
-    """Read the GLB, render the walk and write the GIF and the MP4; return what was made."""
+    """Read the GLB, render the walk and write the GIF (one loop, repeated forever by the viewer)
+    and the MP4 (``loops`` loops, for a player that plays it once); return what was made."""
     started = time.perf_counter()
     character = read_character(glb_path)
-    frames, camera, times_s = render_frames(character, settings)
+    # One loop is rendered: after it the character, the camera and the ground's marks are where they
+    # started (tests/test_preview.py renders loop 2 and compares), so every loop's frames are these.
+    frames, camera, _ = render_frames(character, settings)
     rendered = time.perf_counter()
     write_bytes(gif_path, encode_gif(frames, settings.fps))
-    write_mp4(mp4_path, frames, settings.fps, settings.mp4_crf)
+    loops = mp4_loops(character.period_s, settings)
+    write_mp4(mp4_path, frames * loops, settings.fps, settings.mp4_crf)
     summary = {
-        "frames": len(frames), "seconds": len(frames) / settings.fps, "period_s": character.period_s,
+        "gif_frames": len(frames), "mp4_frames": len(frames) * loops, "mp4_seconds": len(frames) * loops / settings.fps,
+        "period_s": character.period_s,
         "loop_distance_m": float(character.loop_offset_m[0]), "vertices": len(character.positions),
         "triangles": len(character.triangles), "scale_px_per_m": camera.scale_px_per_m,
         "render_s": rendered - started, "total_s": time.perf_counter() - started,

@@ -128,7 +128,7 @@ def test_between_the_last_key_and_the_period_the_pose_returns_to_the_first_key(c
 
 
 def test_the_camera_tracks_the_root_and_the_ground_scrolls(character):
-    times = rp.frame_times(character.period_s, SMALL)
+    times = rp.loop_times(character.period_s, SMALL.fps)
     frames, camera, _ = rp.render_frames(character, SMALL, times)
     assert camera.speed_m_s == pytest.approx(strip.LOOP_DISTANCE_M / strip.PERIOD_S)
     # bone_0 moves with the root at the loop's mean speed: it stays put in the frame ...
@@ -140,36 +140,51 @@ def test_the_camera_tracks_the_root_and_the_ground_scrolls(character):
     assert np.abs(frames[0][below].astype(int) - frames[3][below].astype(int)).max() > 50
 
 
-def test_frames_differ_over_the_loop_and_the_file_loops_without_a_seam(character):
-    times = rp.frame_times(character.period_s, SMALL)
-    duration = len(times) * (times[1] - times[0])
-    assert duration == pytest.approx(SMALL.loops * strip.PERIOD_S)
-    frames, _, _ = rp.render_frames(character, SMALL, times)
-    quarter = len(times) // (4 * SMALL.loops)
+def test_frames_differ_over_the_loop_and_every_loop_looks_like_the_first(character):
+    times = rp.loop_times(character.period_s, SMALL.fps)
+    assert len(times) == rp.frames_per_loop(strip.PERIOD_S, SMALL.fps) == 25
+    assert len(times) * (times[1] - times[0]) == pytest.approx(strip.PERIOD_S)
+    frames, _, default_times = rp.render_frames(character, SMALL)
+    np.testing.assert_allclose(default_times, times)
+    quarter = len(times) // 4
     picks = [frames[i * quarter] for i in range(4)]
     for a in range(4):
         for b in range(a + 1, 4):
             assert np.abs(picks[a].astype(int) - picks[b].astype(int)).max() > 50
-    # The moment after the last frame (the file playing again) looks like the first frame.
-    after_last = rp.render_frames(character, SMALL, np.array([duration]))[0][0]
-    assert np.abs(after_last.astype(int) - frames[0].astype(int)).max() <= 2
+    # Two loops later (the root two loop distances on) the character, the camera and the ground's
+    # marks are where they were: the one-loop GIF and the MP4 of repeated loops have no seam.
+    later, _, _ = rp.render_frames(character, SMALL, times + 2 * strip.PERIOD_S)
+    for frame in range(len(times)):
+        assert np.abs(later[frame].astype(int) - frames[frame].astype(int)).max() <= 2, frame
     assert np.array_equal(rp.render_frames(character, SMALL, times[:1])[0][0], frames[0])
 
 
-def test_long_loops_are_capped_by_max_seconds():
+def test_ground_marks_divide_the_loop_distance():
+    camera = rp.Camera(scale_px_per_m=400.0, left_m=0.0, top_m=1.0, speed_m_s=0.1, width_px=480, height_px=360)
+    nominal = 480 / 400 / 8
+    for distance in (0.3, 0.5 * nominal, 1.7, -0.9):
+        spacing = rp.ground_spacing_m(camera, distance)
+        assert abs(distance) / spacing == pytest.approx(round(abs(distance) / spacing))
+        assert nominal / 8 <= spacing <= 1.5 * nominal
+    assert rp.ground_spacing_m(camera, 0.0) == pytest.approx(nominal)
+
+
+def test_mp4_loops_are_capped_by_max_seconds():
     capped = dataclasses.replace(SMALL, loops=5, max_seconds=7.0)
-    times = rp.frame_times(2.0, capped)
-    assert len(times) == 3 * 2.0 * capped.fps  # three loops of 2 s fit in 7 s
-    assert len(rp.frame_times(9.0, capped)) == 9 * capped.fps  # one loop always plays
+    assert rp.mp4_loops(2.0, capped) == 3  # three loops of 2 s fit in 7 s
+    assert rp.mp4_loops(9.0, capped) == 1  # one loop always plays
+    assert rp.frames_per_loop(1.01, 25) == 25 and rp.frames_per_loop(0.01, 25) == 2
 
 
 def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path):
     gif, mp4 = tmp_path / "preview.gif", tmp_path / "preview.mp4"
     summary = rp.render_preview(strip_glb, gif, mp4, SMALL)
-    count = len(rp.frame_times(strip.PERIOD_S, SMALL))
-    assert summary["frames"] == count
+    per_loop = rp.frames_per_loop(strip.PERIOD_S, SMALL.fps)
+    count = SMALL.loops * per_loop
+    assert summary["mp4_frames"] == count == SMALL.loops * per_loop
+    assert summary["gif_frames"] == per_loop
     with Image.open(gif) as image:
-        assert image.n_frames == count
+        assert image.n_frames == per_loop
         assert image.info["loop"] == 0
         assert image.info["duration"] == 1000 // SMALL.fps
         assert image.size == (SMALL.width_px, SMALL.height_px)
@@ -182,7 +197,8 @@ def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path)
     assert len(decoded) == count
     assert decoded[0].shape == (SMALL.height_px, SMALL.width_px, 3)
     rendered = rp.render_frames(rp.read_character(strip_glb), SMALL)[0]
-    assert np.abs(decoded[5].astype(float) - rendered[5]).mean() < 3, "the video shows the rendered frames"
+    for frame in (5, per_loop + 5):
+        assert np.abs(decoded[frame].astype(float) - rendered[5]).mean() < 3, "the video shows the rendered frames"
 
 
 def test_same_glb_and_settings_give_the_same_bytes(strip_glb, tmp_path):

@@ -1,0 +1,84 @@
+"""Benchmark of the preview: seconds per drawing to turn a GLB into preview.gif and preview.mp4.
+
+Usage: .venv/bin/python tests/benchmarks/bench_preview.py [GLB ...] [--results DIR] [--repeat N]
+
+Times ``render_preview.render_preview`` (read the GLB, skin and draw one loop, encode the GIF and
+the MP4) on every GLB given, or on every ``DIR/*/*.glb`` (``--results`` defaults to the repository's
+``results/``), writing into a temporary folder, and prints per drawing the vertices, triangles,
+frames and the seconds of each step, then the mean and the worst total. It also times starting an
+interpreter that imports the stage (what a Snakemake job adds), and renders the three-bone strip of
+tests/skinned_strip.py as a baseline measured in the same run. The target is 5 s per drawing.
+Not a test: it asserts nothing.
+"""
+
+import argparse
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "scripts"))
+sys.path.insert(0, str(REPO / "tests"))
+
+import render_preview as rp  # noqa: E402
+import skinned_strip  # noqa: E402
+
+
+def time_one(glb: Path, folder: Path, settings: rp.PreviewSettings) -> dict:
+    """Seconds of each step of one preview (best of the repeats is taken by the caller)."""
+    started = time.perf_counter()
+    character = rp.read_character(glb)
+    read = time.perf_counter()
+    frames, _, _ = rp.render_frames(character, settings)
+    drawn = time.perf_counter()
+    rp.write_bytes(folder / "preview.gif", rp.encode_gif(frames, settings.fps))
+    gif = time.perf_counter()
+    loops = rp.mp4_loops(character.period_s, settings)
+    rp.write_mp4(folder / "preview.mp4", frames * loops, settings.fps, settings.mp4_crf)
+    done = time.perf_counter()
+    return {"vertices": len(character.positions), "triangles": len(character.triangles), "frames": len(frames),
+            "mp4_frames": len(frames) * loops, "read": read - started, "draw": drawn - read, "gif": gif - drawn,
+            "mp4": done - gif, "total": done - started}
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("glbs", nargs="*", type=Path)
+    parser.add_argument("--results", type=Path, default=REPO / "results")
+    parser.add_argument("--repeat", type=int, default=1, help="runs per drawing; the fastest is reported")
+    args = parser.parse_args(argv)
+    glbs = args.glbs or sorted(args.results.glob("*/*.glb"))
+    settings = rp.PreviewSettings()
+
+    command = [sys.executable, "-c", f"import sys; sys.path.insert(0, {str(REPO / 'scripts')!r}); import render_preview"]
+    started = time.perf_counter()
+    subprocess.run(command, check=True)
+    startup = time.perf_counter() - started
+
+    with tempfile.TemporaryDirectory() as temporary:
+        folder = Path(temporary)
+        strip = folder / "strip.glb"
+        strip.write_bytes(skinned_strip.build_strip_glb())
+        baseline = min((time_one(strip, folder, settings) for _ in range(max(1, args.repeat))), key=lambda r: r["total"])
+        print(f"interpreter + imports: {startup:.2f} s; strip baseline ({baseline['triangles']} triangles, "
+              f"{baseline['frames']} frames): {baseline['total']:.2f} s")
+        print(f"{'drawing':28s} {'verts':>6s} {'tris':>6s} {'frames':>6s} {'mp4':>5s} {'read':>6s} {'draw':>6s} "
+              f"{'gif':>6s} {'mp4 s':>6s} {'total':>6s}")
+        totals = []
+        for glb in glbs:
+            row = min((time_one(glb, folder, settings) for _ in range(max(1, args.repeat))), key=lambda r: r["total"])
+            totals.append(row["total"])
+            print(f"{glb.stem:28s} {row['vertices']:6d} {row['triangles']:6d} {row['frames']:6d} {row['mp4_frames']:5d} "
+                  f"{row['read']:6.2f} {row['draw']:6.2f} {row['gif']:6.2f} {row['mp4']:6.2f} {row['total']:6.2f}")
+    if totals:
+        print(f"{len(totals)} drawings: mean {sum(totals) / len(totals):.2f} s, worst {max(totals):.2f} s per drawing "
+              f"(target 5 s), plus {startup:.2f} s to start the job's interpreter")
+    else:
+        print("no GLB found (give paths or --results DIR with DIR/*/*.glb)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
