@@ -17,6 +17,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/extraction.smk"
 include: "workflow/rules/skeleton.smk"
 include: "workflow/rules/evolution.smk"
+include: "workflow/rules/preview.smk"
 
 
 rule all:

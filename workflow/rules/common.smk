@@ -29,7 +29,27 @@ wildcard_constraints:
 
 
 # Files of an accepted drawing that the workflow builds, per drawing.
-DRAWING_ARTIFACTS = ["mask.png", "sprite.png", "skeleton.json", "skeleton.png", "fitness.png"]
+DRAWING_ARTIFACTS = [
+    "mask.png",
+    "sprite.png",
+    "skeleton.json",
+    "skeleton.png",
+    "fitness.png",
+    "preview.gif",
+    "preview.mp4",
+]
+
+# Files of an accepted drawing that the gallery page shows or links to.
+GALLERY_FILES = [
+    "preview.gif",
+    "preview.mp4",
+    "{drawing}.glb",
+    "motion.json",
+    "mask.png",
+    "skeleton.png",
+    "mesh.png",
+    "mesh.obj",
+]
 
 
 def creature_settings(wildcards):
@@ -62,11 +82,20 @@ def accepted_drawings(wildcards):
 
 
 def final_targets(wildcards):
-    """Every artifact of every accepted drawing."""
-    return expand(
+    """Every artifact of every accepted drawing, and the gallery page."""
+    artifacts = expand(
         "results/{drawing}/{artifact}",
         drawing=accepted_drawings(wildcards),
         artifact=DRAWING_ARTIFACTS,
+    )
+    return artifacts + ["results/index.html"]
+
+
+def gallery_files(wildcards):
+    """Every file the gallery page shows or links to, of every accepted drawing."""
+    return expand(
+        [f"results/{{drawing}}/{name}" for name in GALLERY_FILES],
+        drawing=accepted_drawings(wildcards),
     )
 
 
