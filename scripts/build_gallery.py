@@ -28,7 +28,8 @@ log = logging.getLogger("build_gallery")
 FILE_LINKS = [
     ("3-D character (GLB)", "{drawing}.glb", "the textured, skinned mesh with its looping walk, for any 3-D tool or game engine"),
     ("video (MP4)", "preview.mp4", "the preview as a video"),
-    ("cut-out", "mask.png", "the silhouette found in the photo"),
+    ("cut-out", "sprite.png", "the drawing cut out of the photo (the texture)"),
+    ("silhouette", "mask.png", "the silhouette found in the photo"),
     ("skeleton", "skeleton.png", "the bones found in the drawing"),
     ("mesh", "mesh.png", "the triangles the drawing was cut into"),
     ("mesh (OBJ)", "mesh.obj", "the triangle mesh as a Wavefront OBJ file"),

@@ -35,7 +35,9 @@ import dataclasses
 import io
 import logging
 import math
+import os
 import sys
+import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -605,7 +607,9 @@ def mp4_loops(period_s: float, settings: PreviewSettings) -> int:
 def frame_camera(vertices: np.ndarray, times_s: np.ndarray, speed_m_s: float, settings: PreviewSettings) -> Camera:
     """The camera that frames every frame's vertices (F, V, 3) (m) with the margin, tracking at ``speed_m_s``.
 
-    The view always includes the ground line (y = 0) and a margin of ground below it.
+    The view always includes the ground line (y = 0) and a margin of ground below it; room the
+    frame's shape leaves over goes to the sides (centred) or above (the ground stays low, as a
+    floor seen from the side).
     """
     relative_x = vertices[..., 0] - speed_m_s * times_s[:, None]
     x_low, x_high = float(relative_x.min()), float(relative_x.max())
@@ -616,7 +620,7 @@ def frame_camera(vertices: np.ndarray, times_s: np.ndarray, speed_m_s: float, se
     y_low, y_high = min(y_low - margin, -1.5 * margin), y_high + margin
     scale = min(settings.width_px / (x_high - x_low), settings.height_px / (y_high - y_low))
     left = 0.5 * (x_low + x_high) - 0.5 * settings.width_px / scale
-    top = 0.5 * (y_low + y_high) + 0.5 * settings.height_px / scale
+    top = y_low + settings.height_px / scale
     return Camera(scale, left, top, speed_m_s, settings.width_px, settings.height_px)
 
 
@@ -835,27 +839,47 @@ def encode_gif(frames: list[np.ndarray], fps: int) -> bytes:
     return buffer.getvalue()
 
 
-def write_mp4(path: str | Path, frames: list[np.ndarray], fps: int, crf: int) -> None:
-    """Write an H.264 MP4 (yuv420p, moov atom first, so browsers play it while it loads) atomically.
+def write_mp4(path: str | Path, frames: list[np.ndarray], fps: int, crf: int, repeats: int = 1) -> None:
+    """Write an H.264 MP4 (yuv420p, moov atom first, so browsers play it while it loads) atomically:
+    ``frames`` played ``repeats`` times in a row.
 
     Encoded by the ffmpeg binary that imageio-ffmpeg ships, single-threaded and bit-exact, so the
-    same frames give the same bytes.
+    same frames give the same bytes. The frames are encoded once; further repeats are the same
+    H.264 stream copied after it (ffmpeg's ``-stream_loop``, no re-encoding: a third of the time
+    for three loops).
     """
+    import subprocess
+
     import imageio_ffmpeg
 
     height, width = frames[0].shape[:2]
     if width % 2 or height % 2:
         raise ValueError(f"{path}: H.264 in yuv420p needs even dimensions, not {width} x {height}")
-    with atomic_path(path) as tmp:
-        writer = imageio_ffmpeg.write_frames(
-            str(tmp), (width, height), pix_fmt_in="rgb24", pix_fmt_out="yuv420p", fps=fps, codec="libx264",
-            quality=None, macro_block_size=1, ffmpeg_log_level="error",
-            output_params=["-crf", str(crf), "-preset", "medium", "-threads", "1", "-movflags", "+faststart",
-                           "-fflags", "+bitexact", "-flags:v", "+bitexact", "-f", "mp4"])
-        writer.send(None)
-        for frame in frames:
-            writer.send(np.ascontiguousarray(frame))
-        writer.close()
+    exact = ["-movflags", "+faststart", "-fflags", "+bitexact", "-f", "mp4"]
+    folder = Path(path).parent
+    folder.mkdir(parents=True, exist_ok=True)
+    handle, once_name = tempfile.mkstemp(prefix=f".{Path(path).name}.", suffix=".loop.mp4", dir=folder)
+    os.close(handle)
+    once = Path(once_name)
+    try:
+        with atomic_path(path) as tmp:
+            writer = imageio_ffmpeg.write_frames(
+                str(once if repeats > 1 else tmp), (width, height), pix_fmt_in="rgb24", pix_fmt_out="yuv420p",
+                fps=fps, codec="libx264", quality=None, macro_block_size=1, ffmpeg_log_level="error",
+                output_params=["-crf", str(crf), "-preset", "medium", "-threads", "1", "-flags:v", "+bitexact",
+                               *exact])
+            writer.send(None)
+            for frame in frames:
+                writer.send(np.ascontiguousarray(frame))
+            writer.close()
+            if repeats > 1:
+                command = [imageio_ffmpeg.get_ffmpeg_exe(), "-y", "-loglevel", "error", "-stream_loop",
+                           str(repeats - 1), "-i", str(once), "-c", "copy", *exact, str(tmp)]
+                done = subprocess.run(command, capture_output=True, text=True)
+                if done.returncode != 0:
+                    raise ArtifactError(f"{path}: ffmpeg could not repeat the loop: {done.stderr.strip()[-500:]}")
+    finally:
+        once.unlink(missing_ok=True)
 
 
 def render_preview(glb_path: str | Path, gif_path: str | Path, mp4_path: str | Path,
@@ -870,7 +894,7 @@ def render_preview(glb_path: str | Path, gif_path: str | Path, mp4_path: str | P
     rendered = time.perf_counter()
     write_bytes(gif_path, encode_gif(frames, settings.fps))
     loops = mp4_loops(character.period_s, settings)
-    write_mp4(mp4_path, frames * loops, settings.fps, settings.mp4_crf)
+    write_mp4(mp4_path, frames, settings.fps, settings.mp4_crf, repeats=loops)
     summary = {
         "gif_frames": len(frames), "mp4_frames": len(frames) * loops, "mp4_seconds": len(frames) * loops / settings.fps,
         "period_s": character.period_s,

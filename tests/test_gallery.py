@@ -106,7 +106,7 @@ def test_every_character_is_shown_moving_with_its_scores_and_files(results):
     for index, drawing in enumerate(ACCEPTED):
         assert f"<h2>{drawing}</h2>" in page
         assert f"{drawing}/preview.gif" in links and f"{drawing}/preview.mp4" in links
-        for name in (f"{drawing}.glb", "mask.png", "skeleton.png", "mesh.png", "mesh.obj"):
+        for name in (f"{drawing}.glb", "sprite.png", "mask.png", "skeleton.png", "mesh.png", "mesh.obj"):
             assert f"{drawing}/{name}" in links, name
     # The chosen seed's scores (seed 1 for the first drawing, 2 for the second), not the other seed's.
     assert "<dt>seed</dt><dd>1</dd>" in page and "<dt>seed</dt><dd>2</dd>" in page

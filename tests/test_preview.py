@@ -197,8 +197,9 @@ def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path)
     assert len(decoded) == count
     assert decoded[0].shape == (SMALL.height_px, SMALL.width_px, 3)
     rendered = rp.render_frames(rp.read_character(strip_glb), SMALL)[0]
-    for frame in (5, per_loop + 5):
+    for frame in (5, per_loop + 5, 2 * per_loop + 5):
         assert np.abs(decoded[frame].astype(float) - rendered[5]).mean() < 3, "the video shows the rendered frames"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["preview.gif", "preview.mp4"], "no temporary file is left"
 
 
 def test_same_glb_and_settings_give_the_same_bytes(strip_glb, tmp_path):
@@ -249,9 +250,10 @@ def test_barycentric_affines_give_each_corner_its_own_weight(corners):
 @hypothesis_settings(max_examples=60, deadline=None)
 @given(st.floats(-math.pi, math.pi), st.floats(-math.pi, math.pi), st.floats(0, 1))
 def test_slerp_turns_at_constant_speed_between_two_turns_about_z(a, b, fraction):
+    short = (b - a + math.pi) % (2 * math.pi) - math.pi
+    assume(abs(abs(short) - math.pi) > 1e-6)  # half a turn has no short way round
     q = rp.slerp(np.array(strip.rotation_z(a)), np.array(strip.rotation_z(b)), np.array(fraction))
     angle = 2 * math.atan2(q[2], q[3])
-    short = (b - a + math.pi) % (2 * math.pi) - math.pi  # slerp takes the short way round
-    expected = a + fraction * short
+    expected = a + fraction * short  # slerp takes the short way round
     assert math.cos(angle - expected) == pytest.approx(1.0, abs=1e-9)
     assert np.linalg.norm(q) == pytest.approx(1.0)

@@ -36,7 +36,7 @@ def time_one(glb: Path, folder: Path, settings: rp.PreviewSettings) -> dict:
     rp.write_bytes(folder / "preview.gif", rp.encode_gif(frames, settings.fps))
     gif = time.perf_counter()
     loops = rp.mp4_loops(character.period_s, settings)
-    rp.write_mp4(folder / "preview.mp4", frames * loops, settings.fps, settings.mp4_crf)
+    rp.write_mp4(folder / "preview.mp4", frames, settings.fps, settings.mp4_crf, repeats=loops)
     done = time.perf_counter()
     return {"vertices": len(character.positions), "triangles": len(character.triangles), "frames": len(frames),
             "mp4_frames": len(frames) * loops, "read": read - started, "draw": drawn - read, "gif": gif - drawn,

@@ -45,6 +45,7 @@ GALLERY_FILES = [
     "preview.mp4",
     "{drawing}.glb",
     "motion.json",
+    "sprite.png",
     "mask.png",
     "skeleton.png",
     "mesh.png",
