@@ -20,7 +20,7 @@ from urllib.parse import quote
 if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from doodlewalk.artifacts import SCHEMAS, ArtifactError, read_json, validate, write_bytes  # noqa: E402
+from doodlewalk.artifacts import ArtifactError, read_motion, write_bytes  # noqa: E402
 
 log = logging.getLogger("build_gallery")
 
@@ -81,17 +81,6 @@ def read_table(path: str | Path) -> list[dict]:
         fields += [""] * (4 - len(fields))
         rows.append(dict(zip(["drawing", "source", "status", "reason"], fields[:4])))
     return rows
-
-
-def read_motion(path: str | Path) -> dict:
-    """Read ``motion.json``, validated against its schema, and check its chosen seed is among its seeds."""
-    motion = read_json(path)
-    if (SCHEMAS / "motion.schema.yaml").exists():
-        validate(motion, "motion", path)
-    seeds = [entry for entry in motion.get("seeds", []) if entry.get("seed") == motion.get("chosen_seed")]
-    if not seeds:
-        raise ArtifactError(f"{path}: the chosen seed {motion.get('chosen_seed')} is not among its seeds")
-    return motion
 
 
 def chosen_scores(motion: dict) -> list[tuple[str, str]]:

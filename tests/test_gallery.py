@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import build_gallery
+from doodlewalk import artifacts
 import render_preview as rp
 import skinned_strip as strip
 
@@ -139,12 +140,13 @@ def test_the_same_inputs_give_the_same_page(results, tmp_path):
     again.unlink()
 
 
-def test_a_motion_whose_chosen_seed_is_missing_is_an_error_naming_it(tmp_path):
-    document = motion_document("x", chosen=7)
-    path = tmp_path / "motion.json"
-    path.write_text(json.dumps(document))
-    with pytest.raises(ValueError, match="motion.json"):
-        build_gallery.read_motion(path)
+def test_a_broken_motion_is_an_error_naming_it(tmp_path):
+    (tmp_path / "x").mkdir()
+    (tmp_path / "x" / "motion.json").write_text(json.dumps(motion_document("x", chosen=7)))
+    (tmp_path / "drawings.tsv").write_text("drawing\tsource\tstatus\treason\nx\tx.jpg\taccepted\t\n")
+    with pytest.raises(artifacts.ArtifactError, match="motion.json"):
+        build_gallery.build_gallery(tmp_path / "drawings.tsv", tmp_path / "index.html")
+    assert not (tmp_path / "index.html").exists()
 
 
 def free_port() -> int:

@@ -35,6 +35,7 @@ DRAWING_ARTIFACTS = [
     "skeleton.json",
     "skeleton.png",
     "fitness.png",
+    "motion.json",
     "preview.gif",
     "preview.mp4",
 ]
