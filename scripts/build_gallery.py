@@ -96,9 +96,8 @@ def chosen_scores(motion: dict) -> list[tuple[str, str]]:
     for label, key in [("periodicity", "periodicity"), ("pose consistency", "pose_consistency"), ("score", "score")]:
         value = entry.get(key)
         rows.append((label, "–" if value is None else f"{float(value):.2f}"))
-    loop = motion.get("loop") or {}
-    if loop.get("period_s") is not None:
-        rows.append(("one step cycle", f"{float(loop['period_s']):.2f} s"))
+    loop = motion["loop"]
+    rows.append(("loop length", f"{(loop['end_frame'] - loop['start_frame']) / motion['fps']:.2f} s"))
     return rows
 
 

@@ -358,14 +358,40 @@ def _material_texture(gltf, material_index, buffers: dict, source: Path) -> tupl
     return texture, alpha_mode, alpha_cutoff
 
 
+# Times closer than this (s) are the same moment (keys are stored as float32).
+TIME_TOLERANCE_S = 1e-5
+
+
+def _ends_on_first_pose(channels) -> bool:
+    """Whether the clip's last keys repeat its first pose (every rotation and scale back where it
+    began): the clip then spans its period exactly, the last key being the next loop's first."""
+    for channel in channels:
+        if channel.path == "translation":
+            continue
+        first, last = channel.values[0], channel.values[-1]
+        if channel.path == "rotation" and abs(float(np.dot(first, last))) < 1 - 1e-6:
+            return False
+        if channel.path == "scale" and not np.allclose(first, last, atol=1e-6):
+            return False
+    return any(c.path != "translation" for c in channels)
+
+
 def _loop_of(channels, parents, translation, rotation, scale, matrices, order, extras) -> tuple[float, np.ndarray]:
-    """The clip's period (s) and the world displacement per loop (m) of its root motion."""
+    """The clip's period (s) and the world displacement per loop (m) of its root motion.
+
+    ``period_s`` from the extras when it is at least the last key's time (a clip may end one key
+    interval before its period or on the period itself, its last key repeating the first pose);
+    without it, the last key's time when the last keys repeat the first pose, else one key
+    interval more. ``loop_distance_m`` from the extras, else the root's translation keys
+    extrapolated to the period.
+    """
     last = max(c.times[-1] for c in channels)
     steps = [np.median(np.diff(c.times)) for c in channels if len(c.times) > 1]
-    inferred = last + (min(steps) if steps else 1.0)
     period = float(extras.get("period_s") or 0.0)
-    if not period > last:
-        period = float(inferred)
+    if not period >= last - TIME_TOLERANCE_S:
+        closed = _ends_on_first_pose(channels) and last > 0
+        period = float(last if closed else last + (min(steps) if steps else 1.0))
+    period = max(period, float(last))
     distance = extras.get("loop_distance_m")
     if distance is not None:
         return period, np.array([float(distance), 0.0, 0.0])
@@ -431,20 +457,25 @@ def slerp(q0: np.ndarray, q1: np.ndarray, fraction: np.ndarray) -> np.ndarray:
 def sample_channel(channel: Channel, times_s: np.ndarray, period_s: float, loop_offset: np.ndarray) -> np.ndarray:
     """The channel's value at each time (s, any value: loop ``k`` is ``[k period, (k+1) period)``).
 
-    From the last key to the period's end the value runs back to the first key (the clip loops);
-    ``loop_offset`` (in the node's parent frame) is added ``k`` times in loop ``k`` (root motion;
-    zeros for every other channel).
+    From the last key to the period's end the value runs back to the first key (the clip loops),
+    unless the last key is at the period's end already; ``loop_offset`` (in the node's parent
+    frame) is added ``k`` times in loop ``k`` (root motion; zeros for every other channel).
     """
     times = np.asarray(times_s, np.float64)
     start = channel.times[0]
     loop = np.floor((times - start) / period_s)
     local = times - loop * period_s
-    keys = np.append(channel.times, start + period_s)
-    values = channel.values
-    wrapped = values[0].copy()
-    if channel.path == "translation":
-        wrapped = wrapped + loop_offset
-    values = np.vstack([values, wrapped])
+    keys, values = channel.times, channel.values
+    if keys[-1] < start + period_s - TIME_TOLERANCE_S:
+        wrapped = values[0].copy()
+        if channel.path == "translation":
+            wrapped = wrapped + loop_offset
+        keys, values = np.append(keys, start + period_s), np.vstack([values, wrapped])
+    if len(keys) == 1:
+        result = np.repeat(values, len(times), axis=0)
+        if channel.path == "translation":
+            result = result + loop[:, None] * loop_offset
+        return result
     index = np.clip(np.searchsorted(keys, local, side="right") - 1, 0, len(keys) - 2)
     if channel.interpolation == "STEP":
         result = values[index]
@@ -789,18 +820,25 @@ def render_rest_pose(character: SkinnedCharacter, settings: PreviewSettings) -> 
     return _draw_frames(character, vertices, np.zeros(1), camera, settings, 0.0)[0], camera
 
 
+def page_colours(settings: PreviewSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """RGB uint8 colours of the page, of the ground below the line (a shade darker: the ground seen
+    from the side) and of the ground line."""
+    background = parse_colour(settings.background)
+    ground = parse_colour(settings.ground_colour)
+    soil = 0.93 * background + 0.07 * ground
+    return tuple(np.clip(c + 0.5, 0, 255).astype(np.uint8) for c in (background, soil, ground))
+
+
 def _draw_frames(character, vertices, times_s, camera: Camera, settings: PreviewSettings,
                  loop_distance_m: float) -> list:
     s = settings.supersample
-    background = parse_colour(settings.background)
-    ground = parse_colour(settings.ground_colour)
+    background, soil, ground = page_colours(settings)
     canvas_size = (settings.height_px * s, settings.width_px * s)
     page = np.empty(canvas_size + (3,), np.uint8)
-    page[:] = np.clip(background + 0.5, 0, 255).astype(np.uint8)
+    page[:] = background
     ground_row = int(round(camera.top_m * camera.scale_px_per_m * s))
     if ground_row < canvas_size[0]:
-        # Below the ground line the page is a shade darker: the ground, seen from the side.
-        page[max(ground_row, 0):] = np.clip(0.93 * background + 0.07 * ground + 0.5, 0, 255).astype(np.uint8)
+        page[max(ground_row, 0):] = soil
     texture = prepare_texture(character, camera.scale_px_per_m * s)
     order = draw_order(character)
     triangles = character.triangles[order]
@@ -808,7 +846,7 @@ def _draw_frames(character, vertices, times_s, camera: Camera, settings: Preview
     frames = []
     for frame, time_s in enumerate(times_s):
         canvas = page.copy()
-        draw_ground(canvas, camera, float(time_s), spacing, s, ground)
+        draw_ground(canvas, camera, float(time_s), spacing, s, ground.astype(np.float64))
         canvas_xy = camera.to_pixels(vertices[frame, :, :2], float(time_s)) * s - 0.5
         draw_character(canvas, canvas_xy, triangles, character.uv, texture)
         if s > 1:
@@ -821,18 +859,31 @@ def _draw_frames(character, vertices, times_s, camera: Camera, settings: Preview
 # Encoding
 
 
-def encode_gif(frames: list[np.ndarray], fps: int) -> bytes:
+def encode_gif(frames: list[np.ndarray], fps: int, exact_colours: list | None = None) -> bytes:
     """A GIF that loops forever, with one 256-colour palette for all frames (no flicker).
 
-    The palette is the median cut of up to eight frames spread over the preview; every frame is
-    mapped to it without dithering (flat paper and crayon colours stay flat, and compress well).
+    The palette holds ``exact_colours`` (RGB; the page's own colours, so the paper stays its
+    colour) and the median cut of up to eight frames spread over the preview; every frame is mapped
+    to it without dithering (flat paper and crayon colours stay flat, and compress well).
     """
     from PIL import Image
 
+    exact = [tuple(int(v) for v in colour) for colour in (exact_colours or [])]
     step = max(1, len(frames) // 8)
     sample = np.concatenate(frames[::step][:8], axis=0)
-    palette_image = Image.fromarray(sample).quantize(256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
-    images = [Image.fromarray(frame).quantize(palette=palette_image, dither=Image.Dither.NONE) for frame in frames]
+    cut = Image.fromarray(sample).quantize(256 - len(exact), method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    colours = [value for colour in exact for value in colour] + cut.getpalette()[:3 * (256 - len(exact))]
+    palette = Image.new("P", (1, 1))
+    palette.putpalette(colours + [0] * (768 - len(colours)))
+    images = []
+    for frame in frames:
+        indices = np.asarray(Image.fromarray(frame).quantize(palette=palette, dither=Image.Dither.NONE)).copy()
+        # Pillow looks colours up at reduced precision; the page's own colours get their own entries.
+        for index, colour in enumerate(exact):
+            indices[np.all(frame == colour, axis=2)] = index
+        image = Image.fromarray(indices, "P")
+        image.putpalette(colours + [0] * (768 - len(colours)))
+        images.append(image)
     buffer = io.BytesIO()
     images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], loop=0,
                    duration=int(round(1000 / fps)), optimize=False, disposal=1)
@@ -892,7 +943,7 @@ def render_preview(glb_path: str | Path, gif_path: str | Path, mp4_path: str | P
     # started (tests/test_preview.py renders loop 2 and compares), so every loop's frames are these.
     frames, camera, _ = render_frames(character, settings)
     rendered = time.perf_counter()
-    write_bytes(gif_path, encode_gif(frames, settings.fps))
+    write_bytes(gif_path, encode_gif(frames, settings.fps, list(page_colours(settings))))
     loops = mp4_loops(character.period_s, settings)
     write_mp4(mp4_path, frames, settings.fps, settings.mp4_crf, repeats=loops)
     summary = {

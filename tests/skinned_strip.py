@@ -61,8 +61,10 @@ def rotation_z(angle: float) -> list[float]:
     return [0.0, 0.0, math.sin(angle / 2), math.cos(angle / 2)]
 
 
-def build_strip_glb(alpha_mode: str = "BLEND", extras: bool = True) -> bytes:
-    """The GLB's bytes. ``extras=False`` leaves period and loop distance out of asset.extras."""
+def build_strip_glb(alpha_mode: str = "BLEND", extras: bool = True, closed: bool = False) -> bytes:
+    """The GLB's bytes. ``extras=False`` leaves period and loop distance out of asset.extras;
+    ``closed=True`` adds a last key at PERIOD_S repeating the first pose (the root one loop on),
+    as an exporter that writes the loop's end frame does."""
     positions, uv, bone, triangles = strip_mesh()
     vertex_count = len(positions)
     joints = np.zeros((vertex_count, 4), np.uint8)
@@ -77,8 +79,10 @@ def build_strip_glb(alpha_mode: str = "BLEND", extras: bool = True) -> bytes:
         rest_globals.append(matrix)
     inverse_bind = np.stack([np.linalg.inv(m) for m in rest_globals]).astype(np.float32)
 
-    root_translation = np.array([[LOOP_DISTANCE_M * t / PERIOD_S, CENTRE_Y_M, 0.0] for t in KEY_TIMES_S], np.float32)
-    tip_rotation = np.array([rotation_z(a) for a in TIP_ANGLES_RAD], np.float32)
+    key_times = np.append(KEY_TIMES_S, PERIOD_S) if closed else KEY_TIMES_S
+    tip_angles = np.append(TIP_ANGLES_RAD, TIP_ANGLES_RAD[0]) if closed else TIP_ANGLES_RAD
+    root_translation = np.array([[LOOP_DISTANCE_M * t / PERIOD_S, CENTRE_Y_M, 0.0] for t in key_times], np.float32)
+    tip_rotation = np.array([rotation_z(a) for a in tip_angles], np.float32)
     ok, png = cv2.imencode(".png", cv2.cvtColor(texture_rgba(), cv2.COLOR_RGBA2BGRA))
     assert ok
 
@@ -89,7 +93,7 @@ def build_strip_glb(alpha_mode: str = "BLEND", extras: bool = True) -> bytes:
         weights.tobytes(),
         triangles.astype(np.uint16).tobytes(),
         inverse_bind.transpose(0, 2, 1).tobytes(),  # column-major
-        KEY_TIMES_S.astype(np.float32).tobytes(),
+        key_times.astype(np.float32).tobytes(),
         root_translation.tobytes(),
         tip_rotation.tobytes(),
         png.tobytes(),
@@ -113,9 +117,9 @@ def build_strip_glb(alpha_mode: str = "BLEND", extras: bool = True) -> bytes:
         accessor(3, pygltflib.FLOAT, vertex_count, "VEC4"),
         accessor(4, pygltflib.UNSIGNED_SHORT, triangles.size, "SCALAR"),
         accessor(5, pygltflib.FLOAT, 3, "MAT4"),
-        accessor(6, pygltflib.FLOAT, len(KEY_TIMES_S), "SCALAR", min=[0.0], max=[float(KEY_TIMES_S[-1])]),
-        accessor(7, pygltflib.FLOAT, len(KEY_TIMES_S), "VEC3"),
-        accessor(8, pygltflib.FLOAT, len(KEY_TIMES_S), "VEC4"),
+        accessor(6, pygltflib.FLOAT, len(key_times), "SCALAR", min=[0.0], max=[float(key_times[-1])]),
+        accessor(7, pygltflib.FLOAT, len(key_times), "VEC3"),
+        accessor(8, pygltflib.FLOAT, len(key_times), "VEC4"),
     ]
     nodes = [
         pygltflib.Node(name="bone_0", translation=[0.0, CENTRE_Y_M, 0.0], children=[1]),

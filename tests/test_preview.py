@@ -60,6 +60,20 @@ def test_without_extras_the_period_and_loop_distance_come_from_the_keys(tmp_path
     np.testing.assert_allclose(character.loop_offset_m, [strip.LOOP_DISTANCE_M, 0, 0], atol=1e-6)
 
 
+@pytest.mark.parametrize("extras", [True, False], ids=["extras", "no extras"])
+def test_a_clip_whose_last_key_is_the_next_loops_first_plays_without_a_hold(tmp_path, extras):
+    path = tmp_path / "closed.glb"
+    path.write_bytes(strip.build_strip_glb(extras=extras, closed=True))
+    closed = rp.read_character(path)
+    assert closed.period_s == pytest.approx(strip.PERIOD_S)
+    np.testing.assert_allclose(closed.loop_offset_m, [strip.LOOP_DISTANCE_M, 0, 0], atol=1e-6)
+    # 0.9 s lies between the keys at 0.75 s (pi / 4) and 1 s (back to 0): 40 % of pi / 4 is left.
+    for loop in (0, 1):
+        globals_ = rp.node_globals(closed, np.array([loop * strip.PERIOD_S + 0.9]))[0]
+        assert math.atan2(globals_[2][1, 0], globals_[2][0, 0]) == pytest.approx(0.4 * math.pi / 4, abs=1e-6)
+        assert globals_[0][0, 3] == pytest.approx((loop + 0.9) * strip.LOOP_DISTANCE_M, abs=1e-6)
+
+
 def test_rest_pose_reproduces_the_texture(character):
     image, camera = rp.render_rest_pose(character, SMALL)
     assert image.shape == (SMALL.height_px, SMALL.width_px, 3)
@@ -188,6 +202,10 @@ def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path)
         assert image.info["loop"] == 0
         assert image.info["duration"] == 1000 // SMALL.fps
         assert image.size == (SMALL.width_px, SMALL.height_px)
+        first = np.asarray(image.convert("RGB"))
+    background, soil, _ = rp.page_colours(SMALL)
+    assert np.array_equal(first[0, 0], background), "the paper keeps its exact colour in the GIF's palette"
+    assert np.array_equal(first[-1, 0], soil)
     reader = imageio.get_reader(mp4, format="FFMPEG")
     meta = reader.get_meta_data()
     decoded = [frame for frame in reader]

@@ -33,7 +33,7 @@ def time_one(glb: Path, folder: Path, settings: rp.PreviewSettings) -> dict:
     read = time.perf_counter()
     frames, _, _ = rp.render_frames(character, settings)
     drawn = time.perf_counter()
-    rp.write_bytes(folder / "preview.gif", rp.encode_gif(frames, settings.fps))
+    rp.write_bytes(folder / "preview.gif", rp.encode_gif(frames, settings.fps, list(rp.page_colours(settings))))
     gif = time.perf_counter()
     loops = rp.mp4_loops(character.period_s, settings)
     rp.write_mp4(folder / "preview.mp4", frames, settings.fps, settings.mp4_crf, repeats=loops)
