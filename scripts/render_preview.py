@@ -879,8 +879,9 @@ def encode_gif(frames: list[np.ndarray], fps: int, exact_colours: list | None = 
     for frame in frames:
         indices = np.asarray(Image.fromarray(frame).quantize(palette=palette, dither=Image.Dither.NONE)).copy()
         # Pillow looks colours up at reduced precision; the page's own colours get their own entries.
+        key = (frame[..., 0].astype(np.int32) << 16) | (frame[..., 1].astype(np.int32) << 8) | frame[..., 2]
         for index, colour in enumerate(exact):
-            indices[np.all(frame == colour, axis=2)] = index
+            indices[key == (colour[0] << 16 | colour[1] << 8 | colour[2])] = index
         image = Image.fromarray(indices, "P")
         image.putpalette(colours + [0] * (768 - len(colours)))
         images.append(image)
