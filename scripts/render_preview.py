@@ -276,6 +276,9 @@ def read_character(path: str | Path) -> SkinnedCharacter:
     if len(materials) != 1:
         raise ArtifactError(f"{source}: the preview draws one material, the mesh has {len(materials)}")
     data = {key: np.concatenate(value) for key, value in parts.items()}
+    for key in ("positions", "uv", "weights"):
+        if not np.isfinite(data[key]).all():
+            raise ArtifactError(f"{source}: the mesh's {key} hold numbers that are not finite")
 
     texture, alpha_mode, alpha_cutoff = _material_texture(gltf, materials.pop(), buffers, source)
 
@@ -302,6 +305,8 @@ def read_character(path: str | Path) -> SkinnedCharacter:
     else:
         inverse_bind = accessor(skin.inverseBindMatrices)
 
+    if not np.isfinite(inverse_bind).all():
+        raise ArtifactError(f"{source}: the skin's inverse bind matrices hold numbers that are not finite")
     if not gltf.animations:
         raise ArtifactError(f"{source}: the file has no animation")
     animation = next((a for a in gltf.animations if a.name == "walk"), gltf.animations[0])
@@ -315,7 +320,8 @@ def read_character(path: str | Path) -> SkinnedCharacter:
             raise ArtifactError(f"{source}: {interpolation} interpolation is not supported by the preview")
         times = accessor(sampler.input)[:, 0]
         values = accessor(sampler.output)
-        if len(times) == 0 or len(values) != len(times) or np.any(np.diff(times) <= 0):
+        if (len(times) == 0 or len(values) != len(times) or np.any(np.diff(times) <= 0)
+                or not np.isfinite(values).all() or not np.isfinite(times).all()):
             raise ArtifactError(f"{source}: animation channel of node {channel.target.node} has bad keys")
         channels.append(Channel(channel.target.node, channel.target.path, times, values, interpolation))
     if not channels:

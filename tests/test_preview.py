@@ -120,6 +120,18 @@ def test_a_rotated_bone_moves_its_vertices(character):
     np.testing.assert_allclose(vertices, expected, atol=1e-6)
 
 
+def test_a_vertex_shared_by_two_bones_moves_by_the_blend_of_their_transforms(character):
+    half = dataclasses.replace(character, joints=np.tile([1, 2, 0, 0], (74, 1)),
+                               weights=np.tile([0.5, 0.5, 0.0, 0.0], (74, 1)))
+    time_s = 0.5
+    globals_ = rp.node_globals(half, np.array([time_s]))
+    vertices = rp.skin_vertices(half, globals_)[0]
+    rigid = [rp.skin_vertices(dataclasses.replace(half, weights=np.tile(w, (74, 1))), globals_)[0]
+             for w in ([1.0, 0, 0, 0], [0, 1.0, 0, 0])]
+    np.testing.assert_allclose(vertices, 0.5 * (rigid[0] + rigid[1]), atol=1e-9)
+    assert np.abs(rigid[0] - rigid[1]).max() > 0.1, "the two bones really are posed apart"
+
+
 def test_the_rotated_bone_is_drawn_where_it_went(character):
     frames, camera, _ = rp.render_frames(character, SMALL, np.array([0.0, 0.5]))
     joint_x = 2 * strip.BONE_M + strip.LOOP_DISTANCE_M * 0.5
@@ -226,6 +238,31 @@ def test_same_glb_and_settings_give_the_same_bytes(strip_glb, tmp_path):
         rp.render_preview(strip_glb, tmp_path / f"{run}.gif", tmp_path / f"{run}.mp4", SMALL)
         outputs.append(((tmp_path / f"{run}.gif").read_bytes(), (tmp_path / f"{run}.mp4").read_bytes()))
     assert outputs[0] == outputs[1]
+
+
+def test_a_mesh_with_numbers_that_are_not_finite_is_an_error_naming_it(tmp_path):
+    import pygltflib
+
+    gltf = pygltflib.GLTF2.load_from_bytes(strip.build_strip_glb())
+    blob = bytearray(gltf.binary_blob())
+    view = gltf.bufferViews[gltf.accessors[0].bufferView]
+    blob[view.byteOffset:view.byteOffset + 4] = np.array([np.nan], np.float32).tobytes()
+    gltf.set_binary_blob(bytes(blob))
+    path = tmp_path / "nan.glb"
+    path.write_bytes(b"".join(gltf.save_to_bytes()))
+    with pytest.raises(ArtifactError, match="nan.glb.*positions"):
+        rp.read_character(path)
+
+
+@hypothesis_settings(max_examples=30, deadline=None)
+@given(st.lists(st.lists(st.floats(0.01, 1.0), min_size=3, max_size=3), min_size=74, max_size=74))
+def test_in_the_rest_pose_any_weights_give_the_bind_positions(character, raw_weights):
+    # Inverse bind matrices undo the rest pose: every joint matrix is the identity there, so any
+    # blend of bones (weights summing to 1) leaves each vertex where it is.
+    blended = dataclasses.replace(character, joints=np.tile([0, 1, 2], (74, 1)),
+                                  weights=np.array(raw_weights) / np.sum(raw_weights, axis=1, keepdims=True))
+    vertices = rp.skin_vertices(blended, rp.node_globals(blended, None))[0]
+    np.testing.assert_allclose(vertices, character.positions, atol=1e-6)
 
 
 def test_a_broken_file_is_an_error_naming_it(tmp_path):
