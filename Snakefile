@@ -17,7 +17,9 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/extraction.smk"
 include: "workflow/rules/skeleton.smk"
 include: "workflow/rules/evolution.smk"
+include: "workflow/rules/mesh.smk"
 include: "workflow/rules/motion.smk"
+include: "workflow/rules/export.smk"
 include: "workflow/rules/preview.smk"
 
 
