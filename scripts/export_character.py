@@ -265,8 +265,10 @@ def z_quaternions(angles: np.ndarray) -> np.ndarray:
 def counter_clockwise(triangles: np.ndarray, positions: np.ndarray) -> tuple[np.ndarray, int]:
     """Triangles (T, 3) reordered where needed to turn counter-clockwise seen from +z; and how many were.
 
-    glTF's front faces are counter-clockwise; the mesh's are by contract, and a clockwise one
-    (which would show its back to a viewer in front of the drawing) is turned round.
+    glTF's front faces are counter-clockwise. ``mesh.obj``'s triangles are counter-clockwise in
+    pixel coordinates, which the world frame mirrors (y up), so the caller reverses them first;
+    one still clockwise here (which would show its back to a viewer in front of the drawing) is
+    turned round.
     """
     a, b, c = (positions[triangles[:, i], :2] for i in range(3))
     cross = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]
@@ -381,7 +383,8 @@ def build_gltf(mesh: Mapping[str, Any], skeleton: Mapping[str, Any], motion: Map
         JOINTS_0=blob.accessor(np.where(weights32 > 0, skin.joints, 0), "VEC4", joint_type, ARRAY_BUFFER),
         WEIGHTS_0=blob.accessor(weights32, "VEC4", FLOAT, ARRAY_BUFFER),
     )
-    front_faces, turned = counter_clockwise(triangles, positions)
+    # The pixel frame -> world frame map mirrors y, which reverses every triangle's winding.
+    front_faces, turned = counter_clockwise(triangles[:, [0, 2, 1]], positions)
     if turned:
         LOG.warning("%d of %d triangles were clockwise in the world frame; turned round", turned, len(triangles))
     indices = blob.accessor(front_faces.reshape(-1), "SCALAR", index_type, ELEMENT_ARRAY_BUFFER)

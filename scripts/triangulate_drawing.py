@@ -56,8 +56,9 @@ refined by edge flips, splits and smoothing. Here:
 
 Vertices are in the pixel frame of the mask (x right, y down, the origin at
 the top-left corner of the top-left pixel, a pixel's centre at +0.5).
-Triangles are counter-clockwise in the world frame (y up): positive signed
-area computed from pixel coordinates.
+Triangles have positive signed area computed from pixel coordinates
+(counter-clockwise in the OBJ's own coordinates; the world frame, y up,
+mirrors them, see ``doodlewalk.mesh_format``).
 """
 
 import argparse
@@ -190,13 +191,13 @@ class Outline:
 
 
 def signed_area(ring: np.ndarray) -> float:
-    """Shoelace area of a closed polygon (N, 2) in pixel coordinates (positive: world counter-clockwise)."""
+    """Shoelace area of a closed polygon (N, 2) in pixel coordinates (the mesh's outlines are positive)."""
     x, y = ring[:, 0], ring[:, 1]
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
 def triangle_areas(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    """Signed area of each triangle (square pixels): positive is counter-clockwise in the world frame."""
+    """Signed area of each triangle (square pixels) from pixel coordinates: the mesh's triangles are positive."""
     a, b, c = (vertices[triangles[:, i]] for i in range(3))
     u, v = b - a, c - a
     return 0.5 * (u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0])

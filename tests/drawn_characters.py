@@ -20,7 +20,7 @@ def grid_mesh(mask: np.ndarray, step: int, cover: str = "centre") -> tuple[np.nd
 
     ``cover="centre"``: a cell is in when its centre pixel is in the mask (keeps gaps of a
     cell or more open); ``"any"``: when any of its pixels is (the mesh covers all the mask).
-    Triangles are counter-clockwise in the world frame (y up), as mesh.obj's.
+    Triangles have positive signed area in pixel coordinates, as mesh.obj's.
     """
     rows, cols = mask.shape
     ny, nx = -(-rows // step), -(-cols // step)
@@ -42,8 +42,8 @@ def grid_mesh(mask: np.ndarray, step: int, cover: str = "centre") -> tuple[np.nd
     vertices = np.stack([vx * step, vy * step], axis=1).astype(float)
     a, b = corner_id[cy, cx], corner_id[cy, cx + 1]
     c, d = corner_id[cy + 1, cx + 1], corner_id[cy + 1, cx]
-    # (a, d, c) and (a, c, b): clockwise on screen (y down), counter-clockwise with y up.
-    triangles = np.concatenate([np.stack([a, d, c], 1), np.stack([a, c, b], 1)])
+    # (a, c, d) and (a, b, c): positive signed area in pixel coordinates (y down), as mesh.obj's.
+    triangles = np.concatenate([np.stack([a, c, d], 1), np.stack([a, b, c], 1)])
     return vertices, triangles
 
 

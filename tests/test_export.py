@@ -119,7 +119,7 @@ def test_positions_are_metres_in_the_world_frame_and_texcoords_point_into_the_sp
     weights = accessor_array(gltf, attributes.WEIGHTS_0)
     assert np.abs(weights.sum(axis=1, dtype=np.float64) - 1.0).max() < 1e-6
     triangles = accessor_array(gltf, gltf.meshes[0].primitives[0].indices).reshape(-1, 3)
-    assert np.array_equal(triangles, mesh["triangles"])
+    assert np.array_equal(triangles, mesh["triangles"][:, [0, 2, 1]])  # the world frame mirrors the pixels'
     a, b, c = (positions[triangles[:, i], :2] for i in range(3))
     cross = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]
     assert (cross > 0).all()  # counter-clockwise seen from +z
@@ -265,4 +265,4 @@ def test_clockwise_triangles_are_turned_to_face_the_viewer(character):
     gltf = pygltflib.GLTF2.load_from_bytes(data)
     primitive = gltf.meshes[0].primitives[0]
     triangles = accessor_array(gltf, primitive.indices).reshape(-1, 3)
-    assert np.array_equal(triangles, character["mesh"]["triangles"])
+    assert np.array_equal(triangles, character["mesh"]["triangles"][:, [0, 2, 1]])

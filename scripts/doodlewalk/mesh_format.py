@@ -11,10 +11,12 @@ the same bytes)::
     vt <u> <v>               u = sprite_x / width, v = 1 - sprite_y / height, %.6f
     f a/a b/b c/c            1-based; vertex index == texture-coordinate index
 
-Triangles are counter-clockwise in the world frame (y up), i.e. clockwise as
-seen in the pixel frame (y down): their signed area computed from pixel
-coordinates, ``(b - a) x (c - a)``, is positive. Holes of the mask are holes of
-the mesh.
+Triangles are counter-clockwise in the file's own coordinates, as OBJ expects:
+their signed area computed from the pixel coordinates written, ``(b - a) x (c - a)``,
+is positive. The pixel frame is y down, so the drawing as seen on screen (and the
+world frame, y up, which mirrors it) has them clockwise: a reader going to the
+world frame reverses each triangle (the GLB export does). Holes of the mask are
+holes of the mesh.
 """
 
 from __future__ import annotations
