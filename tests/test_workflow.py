@@ -12,6 +12,7 @@ import yaml
 from PIL import Image
 
 from doodlewalk import artifacts
+from doodlewalk.mesh_format import read_mesh
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -78,10 +79,29 @@ def test_good_drawings_have_every_artifact(small_run):
         assert (folder / "fitness.png").stat().st_size > 0
         motion = artifacts.read_motion(folder / "motion.json")
         assert [s["seed"] for s in motion["seeds"]] == config["seeds"] and motion["bones"] == len(skeleton["bones"])
+        mesh = read_mesh(folder / "mesh.obj")
+        assert mesh["drawing"] == name and len(mesh["triangles"]) > 0
+        centres = mesh["vertices_px"][mesh["triangles"]].mean(axis=1)
+        assert mask[centres[:, 1].astype(int), centres[:, 0].astype(int)].mean() > 0.95
+        assert (folder / "mesh.png").stat().st_size > 0
         for seed in config["seeds"]:
             with np.load(folder / f"seed{seed}" / "genome.npz") as genome:
                 assert len(genome["best_fitness"]) == config["evolution"]["generations"]
         assert not list(folder.rglob(".*.part*")), "no temporary files are left"
+
+
+def test_every_character_has_its_preview_and_the_gallery_shows_it(small_run):
+    work, _, _ = small_run
+    results = work / "results"
+    names = sorted(p.parent.name for p in results.glob("*/skeleton.json"))
+    page = (results / "index.html").read_text(encoding="utf-8")
+    for name in names:
+        with Image.open(results / name / "preview.gif") as gif:
+            assert gif.n_frames >= 2 and gif.info["loop"] == 0
+        assert (results / name / "preview.mp4").stat().st_size > 0
+        assert f'src="{name}/preview.gif"' in page and f'href="{name}/{name}.glb"' in page
+    for bad in ["empty", "page", "blank"]:
+        assert f"<strong>{bad}</strong>" in page, "refused photos are listed with their reasons"
 
 
 def test_adding_a_photo_processes_only_that_drawing(small_run):

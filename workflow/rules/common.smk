@@ -28,14 +28,34 @@ wildcard_constraints:
     seed=r"\d+",
 
 
-# Files of an accepted drawing that the workflow builds, per drawing.
+# Files of an accepted drawing that the workflow builds, per drawing; "{drawing}"
+# in a name is the drawing's name (its GLB is named after it).
 DRAWING_ARTIFACTS = [
     "mask.png",
     "sprite.png",
     "skeleton.json",
     "skeleton.png",
     "fitness.png",
+    "mesh.obj",
+    "mesh.png",
     "motion.json",
+    "{drawing}.glb",
+    "preview.gif",
+    "preview.mp4",
+]
+
+# Files of an accepted drawing that the gallery page shows or links to (names as
+# in DRAWING_ARTIFACTS).
+GALLERY_FILES = [
+    "preview.gif",
+    "preview.mp4",
+    "{drawing}.glb",
+    "motion.json",
+    "sprite.png",
+    "mask.png",
+    "skeleton.png",
+    "mesh.png",
+    "mesh.obj",
 ]
 
 
@@ -69,12 +89,22 @@ def accepted_drawings(wildcards):
 
 
 def final_targets(wildcards):
-    """Every artifact of every accepted drawing."""
-    return expand(
-        "results/{drawing}/{artifact}",
-        drawing=accepted_drawings(wildcards),
-        artifact=DRAWING_ARTIFACTS,
-    )
+    """Every artifact of every accepted drawing, and the gallery page."""
+    artifacts = [
+        f"results/{drawing}/{artifact.format(drawing=drawing)}"
+        for drawing in accepted_drawings(wildcards)
+        for artifact in DRAWING_ARTIFACTS
+    ]
+    return artifacts + ["results/index.html"]
+
+
+def gallery_files(wildcards):
+    """Every file the gallery page shows or links to, of every accepted drawing."""
+    return [
+        f"results/{drawing}/{name.format(drawing=drawing)}"
+        for drawing in accepted_drawings(wildcards)
+        for name in GALLERY_FILES
+    ]
 
 
 def all_character_records(wildcards):

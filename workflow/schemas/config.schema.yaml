@@ -254,6 +254,64 @@ properties:
         maximum: 100
         description: The character's height in the physical world, in metres; sets the skeleton's pixels_per_metre.
         default: 1.0
+  mesh:
+    type: object
+    additionalProperties: false
+    description: Triangulation of the mask into mesh.obj (scripts/triangulate_drawing.py). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
+    default: {}
+    properties:
+      working_size:
+        type: integer
+        minimum: 16
+        maximum: 4096
+        description: The outline is traced by marching squares on the mask reduced (area averaging, never enlarged) so the character's longer side is this many working pixels.
+        default: 768
+      min_area:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Outline pieces and holes enclosing less than this fraction of the height squared are dropped (specks, pinholes).
+        default: 0.0005
+      simplify_tolerance:
+        type: number
+        minimum: 0
+        maximum: 0.1
+        description: Douglas-Peucker tolerance of the outline; where the drawing is thin, at most 5 % of its local width (and never below half a working pixel).
+        default: 0.002
+      target_edge_length:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        description: Edge length of the refined mesh (isotropic remeshing's target).
+        default: 0.03
+      min_edge_length:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        description: Shortest outline spacing, used where the drawing is thin (at most target_edge_length).
+        default: 0.008
+      width_spacing:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        description: Outline spacing in a thin part as a multiple of its local width (0.5 gives about two rows of triangles across a limb).
+        default: 0.5
+      remesh_iterations:
+        type: integer
+        minimum: 0
+        maximum: 100
+        description: Iterations of pymeshlab's isotropic explicit remeshing (splits, flips, tangential smoothing); 0 keeps the constrained Delaunay triangulation of the outline.
+        default: 6
+      min_vertices:
+        type: integer
+        minimum: 3
+        description: Fewest vertices of a mesh; below it the lengths are scaled down and the mesh made again.
+        default: 32
+      max_vertices:
+        type: integer
+        minimum: 3
+        description: Most vertices of a mesh; above it the lengths are scaled up and the mesh made again.
+        default: 4000
   physics:
     type: object
     additionalProperties: false
@@ -522,3 +580,109 @@ properties:
         minimum: 0
         description: Exponent of the pose consistency in the seed's score.
         default: 1.0
+  skinning:
+    type: object
+    additionalProperties: false
+    description: Skin weights of the mesh's vertices (scripts/doodlewalk/skinning.py), from the walking distance over the mesh's edges to each bone's drawn region.
+    default: {}
+    properties:
+      sigma_fraction:
+        type: number
+        exclusiveMinimum: 0
+        description: Sigma of the Gaussian kernel of the walking distance, as a fraction of the character's size (the longer side of the mesh's bounding box); larger blends neighbouring bones over a longer stretch.
+        default: 0.03
+      region_width_ratio:
+        type: number
+        exclusiveMinimum: 0
+        description: A bone's region (distance 0) holds the vertices within this times half the bone's drawn width of its segment.
+        default: 1.0
+      max_influences:
+        type: integer
+        minimum: 1
+        maximum: 4
+        description: Most bones moving one vertex (the strongest are kept and renormalised; glTF's JOINTS_0 holds four).
+        default: 4
+  export:
+    type: object
+    additionalProperties: false
+    description: The GLB file (scripts/export_character.py).
+    default: {}
+    properties:
+      alpha_mode:
+        type: string
+        enum: [MASK, BLEND]
+        description: How the sprite's alpha is used. MASK cuts the drawing out at alpha_cutoff (no sorting problems where limbs overlap); BLEND keeps soft edges.
+        default: MASK
+      alpha_cutoff:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: With alpha_mode MASK, texels whose alpha is below this are transparent.
+        default: 0.5
+      unlit:
+        type: boolean
+        description: Mark the material KHR_materials_unlit, so the drawing keeps its colours under any light (viewers without the extension fall back to a rough, non-metallic material).
+        default: true
+  preview:
+    type: object
+    additionalProperties: false
+    description: The preview GIF and MP4 rendered from each character's GLB (scripts/render_preview.py).
+    default: {}
+    properties:
+      width_px:
+        type: integer
+        minimum: 64
+        maximum: 3840
+        multipleOf: 2
+        description: Width of the preview's frames, in pixels (even, as H.264's yuv420p needs).
+        default: 480
+      height_px:
+        type: integer
+        minimum: 64
+        maximum: 2160
+        multipleOf: 2
+        description: Height of the preview's frames, in pixels (even).
+        default: 360
+      fps:
+        type: integer
+        enum: [10, 20, 25, 50]
+        description: Frames per second of the GIF and the MP4 (a divisor of 100, since a GIF's frame delays are whole centiseconds).
+        default: 25
+      loops:
+        type: integer
+        minimum: 1
+        description: Loops of the walk played in a row, so the distance covered shows (fewer when they would last longer than max_seconds).
+        default: 3
+      max_seconds:
+        type: number
+        exclusiveMinimum: 0
+        description: Longest preview, in seconds; at least one whole loop is always played.
+        default: 12.0
+      supersample:
+        type: integer
+        minimum: 1
+        maximum: 4
+        description: The frames are drawn at this many times their size and averaged down (anti-aliasing); 1 turns it off.
+        default: 2
+      margin_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Empty border around everything the character reaches during the preview, as a fraction of its larger extent.
+        default: 0.08
+      background:
+        type: string
+        pattern: "^#[0-9a-fA-F]{6}$"
+        description: Colour of the page behind the character, as `#rrggbb`.
+        default: "#f6f1e7"
+      ground_colour:
+        type: string
+        pattern: "^#[0-9a-fA-F]{6}$"
+        description: Colour of the ground line (world y = 0) and its scrolling hatch marks, as `#rrggbb`.
+        default: "#6b6258"
+      mp4_crf:
+        type: integer
+        minimum: 0
+        maximum: 51
+        description: H.264 constant rate factor of the MP4 (lower is better and larger; 18 to 23 look clean).
+        default: 20
