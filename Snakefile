@@ -17,10 +17,12 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/extraction.smk"
 include: "workflow/rules/skeleton.smk"
 include: "workflow/rules/evolution.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:
     default_target: True
     input:
         final_targets,
+        study_targets,
         "results/drawings.tsv",

@@ -155,3 +155,12 @@ evolution:
   ga_blx_alpha: 0.1
   ga_mutation_sigma: 0.1
   ga_mutation_probability: null
+
+study:
+  # Folder of the questionnaire's Google Forms exports (*.csv); the shipped
+  # set is reconstructed from the paper's figures (study/responses/README.md).
+  responses: study/responses
+  # The drawing shown stage by stage in the pipeline figure (Figure 1).
+  pipeline_drawing: 03_quadruped_marker
+  # Frames per film strip (Figures 1 and 8).
+  strip_frames: 6

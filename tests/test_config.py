@@ -9,7 +9,7 @@ import yaml
 
 import extract_drawing
 import skeletonize_drawing
-from doodlewalk import creature
+from doodlewalk import creature, questionnaire
 
 REPO = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -31,13 +31,14 @@ def dataclass_defaults(cls):
         ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
+        ("study", questionnaire.DEFAULT_STUDY),
     ],
 )
 def test_schema_defaults_are_the_code_defaults(section, code_defaults):
     assert schema_defaults(section) == code_defaults
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution"])
+@pytest.mark.parametrize("section", ["extraction", "skeleton", "physics", "evolution", "study"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

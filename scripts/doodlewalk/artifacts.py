@@ -104,6 +104,18 @@ def write_photo_png(path: str | os.PathLike, image: np.ndarray) -> None:
     write_png(path, image, level=1, png_filter=cv2.IMWRITE_PNG_FILTER_UP)
 
 
+def figure_png(figure) -> bytes:
+    """A matplotlib figure as PNG bytes without metadata (the same figure gives the same bytes); closes it."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", metadata={"Software": None})
+    plt.close(figure)
+    return buffer.getvalue()
+
+
 def write_mask(path: str | os.PathLike, mask: np.ndarray) -> None:
     """Write a boolean mask as an 8-bit PNG with values 0 and 255.
 

@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
+from snakemake.io import strip_wildcard_constraints
 from snakemake.utils import validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
@@ -92,3 +93,121 @@ def report_refused(log_path=None):
 
 onsuccess:
     report_refused()
+
+
+# ---- The study (workflow/rules/study.smk) ----
+
+STUDY = config["study"]
+
+# Every drawing in the folder, whatever `select` says: a questionnaire row may be about any of them.
+try:
+    ALL_DRAWING_NAMES = sorted(find_drawings(config["drawings"], [])[0])
+except DrawingsError as error:
+    raise WorkflowError(f"drawings folder: {error}")
+
+# The paper's stage groups, by the rules whose benchmark files give their times.
+TIMED_RULES = [
+    "find_character",
+    "extract_drawing",
+    "skeletonize_drawing",
+    "evolve_controller",
+    "triangulate_drawing",
+    "export_character",
+]
+
+
+def rule_defined(name):
+    """Whether a rule of this name is in the workflow (stages land one by one)."""
+    return name in {rule.name for rule in workflow.rules}
+
+
+def response_exports(wildcards=None):
+    """The questionnaire exports: every *.csv directly in the study.responses folder, by name."""
+    folder = Path(STUDY["responses"])
+    return sorted(str(path) for path in folder.glob("*.csv")) if folder.is_dir() else []
+
+
+def all_drawing_names(wildcards):
+    """Names of every drawing in the drawings folder (the questionnaire rows are checked against them)."""
+    return ALL_DRAWING_NAMES
+
+
+def study_genomes(wildcards):
+    """Every genome of every accepted drawing (the fitness curves average over them)."""
+    return expand(
+        "results/{drawing}/seed{seed}/genome.npz",
+        drawing=accepted_drawings(wildcards),
+        seed=config["seeds"],
+    )
+
+
+def stage_benchmarks(wildcards):
+    """Per timed rule that exists, its benchmark file for every accepted drawing (and seed)."""
+    drawings = accepted_drawings(wildcards)
+    files = {}
+    for name in TIMED_RULES:
+        if rule_defined(name):
+            pattern = strip_wildcard_constraints(str(workflow.get_rule(name).benchmark))
+            files[name] = sorted(set(expand(pattern, drawing=drawings, seed=config["seeds"])))
+    return files
+
+
+def study_previews(wildcards):
+    """The preview.gif of every accepted drawing (the film strips pick their examples among them)."""
+    return expand("results/{drawing}/preview.gif", drawing=accepted_drawings(wildcards))
+
+
+def pipeline_drawing(wildcards):
+    """The drawing of the pipeline figure: study.pipeline_drawing if accepted, else the first accepted."""
+    accepted = accepted_drawings(wildcards)
+    if not accepted:
+        raise WorkflowError("the pipeline figure needs an accepted drawing; none was accepted")
+    wanted = STUDY["pipeline_drawing"]
+    if wanted in accepted:
+        return wanted
+    logger.warning(
+        f"study.pipeline_drawing {wanted!r} is not an accepted drawing; showing {accepted[0]}"
+    )
+    return accepted[0]
+
+
+def pipeline_inputs(wildcards):
+    """Every artifact of the pipeline figure's drawing, by name (for unpack)."""
+    name = pipeline_drawing(wildcards)
+    folder = f"results/{name}"
+    return {
+        "photo": str(DRAWINGS[name]),
+        "mask": f"{folder}/mask.png",
+        "record": f"{folder}/character.json",
+        "sprite": f"{folder}/sprite.png",
+        "skeleton": f"{folder}/skeleton.json",
+        "mesh": f"{folder}/mesh.obj",
+        "glb": f"{folder}/{name}.glb",
+        "preview": f"{folder}/preview.gif",
+    }
+
+
+def study_targets(wildcards):
+    """The study's tables and figures in results/study/; those needing a stage not yet in the workflow are left out."""
+    targets = [
+        "results/study/timings.csv",
+        "results/study/timings.png",
+        "results/study/fitness_curves.png",
+    ]
+    if response_exports():
+        targets += [
+            "results/study/percentages.csv",
+            "results/study/likert.png",
+            "results/study/emotions.png",
+        ]
+        if rule_defined("render_preview"):
+            targets.append("results/study/satisfaction_examples.png")
+    else:
+        logger.warning(
+            f"no questionnaire exports (*.csv) in {STUDY['responses']}: no questionnaire figures"
+        )
+    if all(
+        rule_defined(name) for name in ["triangulate_drawing", "export_character", "render_preview"]
+    ):
+        targets.append("results/study/pipeline.png")
+    return targets

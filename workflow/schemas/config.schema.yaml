@@ -444,3 +444,29 @@ properties:
         maximum: 1
         description: GA mutation probability per gene; null means 1/n for n genes.
         default: null
+  study:
+    type: object
+    additionalProperties: false
+    description: The study's tables and figures in results/study/ (workflow/rules/study.smk).
+    default: {}
+    properties:
+      responses:
+        type: string
+        description: >
+          Folder of questionnaire exports: every .csv file directly in it is a Google Forms
+          export, one response per row (see study/responses/README.md); relative paths are
+          relative to the working directory. No .csv file: no questionnaire figures.
+        default: study/responses
+      pipeline_drawing:
+        type: string
+        pattern: "^[a-z0-9][a-z0-9_-]*$"
+        description: >
+          The drawing shown stage by stage in the pipeline figure (Figure 1), by its {drawing}
+          name; when it is not an accepted drawing of this run, the first accepted one is shown.
+        default: 03_quadruped_marker
+      strip_frames:
+        type: integer
+        minimum: 2
+        maximum: 16
+        description: Frames taken from a preview.gif for a film strip (Figures 1 and 8), evenly spread over the loop.
+        default: 6
