@@ -3,6 +3,7 @@
 #   make reproduce   the paper's setting: every drawing, five seeds (snakemake -j2)
 #   make demo        a small configuration that finishes in a few minutes
 #   make test        formatting, lint, dry-run and the test suite
+#   make report      results/report.html: the study's figures and tables, captioned
 #   make lock        re-resolve pyproject.toml's ranges into requirements.lock
 
 PYTHON ?= python3
@@ -11,7 +12,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JOBS ?= 2
 
-.PHONY: setup reproduce demo test benchmark lock clean
+.PHONY: setup reproduce demo test report benchmark lock clean
 
 setup: $(STAMP)
 
@@ -25,6 +26,9 @@ reproduce: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS) --configfile config/demo.yaml
+
+report: $(STAMP)
+	$(BIN)/snakemake --report results/report.html
 
 test: $(STAMP)
 	$(BIN)/snakefmt --check Snakefile workflow/rules/

@@ -1,5 +1,6 @@
 """End-to-end: the smallest configuration run through Snakemake, bad photos beside good ones."""
 
+import csv
 import json
 import shutil
 import subprocess
@@ -40,6 +41,14 @@ def small_run(tmp_path_factory):
     page = np.clip(235.0 + rng.normal(0, 2, (300, 400, 3)), 0, 255).astype(np.uint8)
     Image.fromarray(page).save(drawings / "blank.png")
     config["drawings"] = str(drawings)
+    # The study's questionnaire: the shipped header, two good rows about the drawings here, one bad row.
+    responses = work / "responses"
+    responses.mkdir()
+    shipped = (REPO / "study" / "responses" / "responses.csv").read_text().splitlines()
+    rows = [line for line in shipped[1:] if line.split(",")[2] in config["select"]]
+    bad = rows[0].replace(config["select"][0], "unicorn_drawing")
+    (responses / "session.csv").write_text("\n".join([shipped[0], *rows, bad]) + "\n")
+    config["study"] = {"responses": str(responses), "pipeline_drawing": config["select"][0]}
     config["select"] = []
     (work / "config.yaml").write_text(yaml.safe_dump(config))
     result = snakemake(work, "-j2", "--configfile", str(work / "config.yaml"))
@@ -113,3 +122,22 @@ def test_character_records_are_valid_json(small_run):
     for record in (work / "results").glob("*/character.json"):
         document = json.loads(record.read_text())
         assert document["status"] in {"accepted", "refused"}
+
+
+def test_the_study_figures_tables_and_report_are_built(small_run):
+    work, result, _ = small_run
+    study = work / "results" / "study"
+    for name in ["likert.png", "emotions.png", "fitness_curves.png", "timings.png"]:
+        assert Image.open(study / name).format == "PNG", name
+    with open(study / "percentages.csv", newline="") as handle:
+        percentages = list(csv.DictReader(handle))
+    assert percentages[0]["statement"].startswith("felt satisfied") and percentages[0]["total"] == "2"
+    assert "session.csv:4:" in result.stderr and "unicorn_drawing" in result.stderr, "the bad row is reported"
+    assert "session.csv:4:" in (study / "percentages.md").read_text()
+    timings = (study / "timings.csv").read_text()
+    assert "extraction + skeleton" in timings and "physics (evolution)" in timings
+    report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
+    assert report.returncode == 0, report.stderr[-3000:]
+    html = (work / "results" / "report.html").read_text(errors="replace")
+    for name in ["likert.png", "emotions.png", "fitness_curves.png", "timings.png", "percentages.csv"]:
+        assert name in html, f"the report lacks {name}"
