@@ -2,6 +2,7 @@
 
 import csv
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -141,3 +142,55 @@ def test_the_study_figures_tables_and_report_are_built(small_run):
     html = (work / "results" / "report.html").read_text(errors="replace")
     for name in ["likert.png", "emotions.png", "fitness_curves.png", "timings.png", "percentages.csv"]:
         assert name in html, f"the report lacks {name}"
+
+
+def test_the_example_figures_are_built_once_their_stages_exist(tmp_path):
+    """Figures 8 and 1 join rule all when the preview (and mesh, export) rules exist: stand-ins here."""
+    have_mesh_format = (REPO / "scripts" / "doodlewalk" / "mesh_format.py").exists()
+    stand_ins = [
+        "rule render_preview:",
+        "    input: sprite='results/{drawing}/sprite.png'",
+        "    output: 'results/{drawing}/preview.gif'",
+        "    run:",
+        "        import numpy, PIL.Image, study_artifacts",
+        "        study_artifacts.write_gif(Path(output[0]), numpy.asarray(PIL.Image.open(input.sprite)), 6)",
+    ]
+    if have_mesh_format:
+        stand_ins += [
+            "rule triangulate_drawing:",
+            "    input: skeleton='results/{drawing}/skeleton.json'",
+            "    output: mesh='results/{drawing}/mesh.obj', glb='results/{drawing}/{drawing}.glb'",
+            "    run:",
+            "        import shutil, study_artifacts",
+            "        made = study_artifacts.make_drawing_artifacts(Path(output.mesh).parent / 'stand_in')",
+            "        shutil.copy(made['mesh'], output.mesh)",
+            "        shutil.copy(made['glb'], output.glb)",
+            "rule export_character:",
+            "    output: touch('results/export_stand_in.txt')",
+        ]
+    (tmp_path / "stand_in_stages.smk").write_text("\n".join(stand_ins) + "\n")
+    (tmp_path / "Snakefile").write_text("\n".join([
+        f"configfile: '{REPO}/config/config.yaml'",
+        f"report: '{REPO}/workflow/report/workflow.rst'",
+        *[f"include: '{REPO}/workflow/rules/{name}.smk'" for name in
+          ["common", "extraction", "skeleton", "evolution", "study"]],
+        "include: 'stand_in_stages.smk'",
+        # Only the study's targets: the other stages' real rules are not included here.
+        "rule all:",
+        "    input: study_targets",
+    ]) + "\n")
+    config = yaml.safe_load((REPO / "config" / "ci.yaml").read_text())
+    config.update(drawings=str(REPO / "study" / "drawings"), select=["03_quadruped_marker"],
+                  study={"responses": str(REPO / "study" / "responses"), "strip_frames": 4})
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO / "scripts"), str(REPO / "tests")])}
+    command = [str(SNAKEMAKE), "--snakefile", str(tmp_path / "Snakefile"), "--directory", str(tmp_path), "-j2",
+               "--configfile", str(tmp_path / "config.yaml")]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=1200, env=env)
+    assert result.returncode == 0, result.stderr[-4000:]
+    strips = tmp_path / "results" / "study" / "satisfaction_examples.png"
+    assert Image.open(strips).format == "PNG"
+    log = (tmp_path / "logs" / "plot_satisfaction_examples" / "plot_satisfaction_examples.log").read_text()
+    assert "Very satisfied: 03_quadruped_marker" in log, "the only animated drawing is its level's example"
+    assert "Very dissatisfied: None (nobody gave this answer)" in log
+    assert (tmp_path / "results" / "study" / "pipeline.png").exists() == have_mesh_format
