@@ -4,6 +4,8 @@
 #   make demo        a small configuration that finishes in a few minutes
 #   make test        formatting, lint, dry-run and the test suite
 #   make report      results/report.html: the study's figures and tables, captioned
+#   make measure     make reproduce under /usr/bin/time -v (wall time, largest process's peak memory)
+#   make reference   copy the study's figures and tables of a finished run into study/reference/
 #   make lock        re-resolve pyproject.toml's ranges into requirements.lock
 
 PYTHON ?= python3
@@ -12,7 +14,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JOBS ?= 2
 
-.PHONY: setup reproduce demo test report benchmark lock clean
+.PHONY: setup reproduce measure demo test report reference benchmark lock clean
 
 setup: $(STAMP)
 
@@ -26,6 +28,30 @@ reproduce: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS) --configfile config/demo.yaml
+
+# Wall time of the whole run, and the peak resident memory of its largest single process
+# (GNU time reports the largest child, not the sum of jobs running at once: the per-job peaks
+# are in results/study/timings.md).
+measure: $(STAMP)
+	mkdir -p results
+	/usr/bin/time -v -o results/reproduce_time.txt $(BIN)/snakemake -j$(JOBS)
+	grep -E "Elapsed|Maximum resident" results/reproduce_time.txt
+
+# The figures and tables of a finished run, with the commit and date they came from.
+reference:
+	test -f results/study/timings.md || { echo "run 'make reproduce' first"; exit 1; }
+	mkdir -p study/reference
+	cp results/study/*.png results/study/*.md results/study/*.csv study/reference/
+	# The previews of Figure 8's example drawings (named in its log).
+	for name in $$(sed -n 's/^INFO [A-Za-z ]*: \([a-z0-9][a-z0-9_-]*\) (.*/\1/p' \
+	    logs/plot_satisfaction_examples/plot_satisfaction_examples.log 2>/dev/null); do \
+	  cp results/$$name/preview.gif study/reference/$$name.gif; done
+	{ echo "commit: $$(git rev-parse HEAD)$$(git diff --quiet || echo ' (with uncommitted changes)')"; \
+	  echo "date: $$(date -u +%Y-%m-%dT%H:%MZ)"; \
+	  echo "config: config/config.yaml"; \
+	  test -f results/reproduce_time.txt && grep -E "Elapsed|Maximum resident" results/reproduce_time.txt; \
+	  true; } > study/reference/PROVENANCE.txt
+	cat study/reference/PROVENANCE.txt
 
 report: $(STAMP)
 	$(BIN)/snakemake --report results/report.html

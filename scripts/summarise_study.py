@@ -122,8 +122,11 @@ def summarise_responses(responses_path: str | Path, csv_path: str | Path, markdo
 # --------------------------------------------------------------------------------------
 
 
-def read_benchmark_seconds(path: str | Path) -> float:
-    """Wall time of one job (seconds): the mean of the ``s`` column of a Snakemake benchmark file."""
+def read_benchmark(path: str | Path) -> tuple[float, float | None]:
+    """(wall time in s, peak resident memory in MB or None) of one job, from a Snakemake benchmark file.
+
+    A file with several rows (``benchmark: repeat(...)``) gives the mean time and the largest memory.
+    """
     try:
         with open(path, encoding="utf-8", newline="") as handle:
             rows = list(csv.DictReader(handle, delimiter="\t"))
@@ -132,7 +135,18 @@ def read_benchmark_seconds(path: str | Path) -> float:
         raise ArtifactError(f"{path}: not a Snakemake benchmark file ({error})") from error
     if not seconds:
         raise ArtifactError(f"{path}: a benchmark file without a measurement")
-    return float(np.mean(seconds))
+    memory = []
+    for row in rows:
+        try:
+            memory.append(float(row.get("max_rss", "")))
+        except ValueError:
+            pass  # "NA" or "-" where the platform cannot measure it
+    return float(np.mean(seconds)), (max(memory) if memory else None)
+
+
+def read_benchmark_seconds(path: str | Path) -> float:
+    """Wall time of one job (seconds): the mean of the ``s`` column of a Snakemake benchmark file."""
+    return read_benchmark(path)[0]
 
 
 def job_of(path: str | Path, rule: str) -> tuple[str, str]:
@@ -155,12 +169,14 @@ def stage_times(benchmarks: Mapping[str, Sequence[str | Path]]) -> list[dict[str
     """
     rows = []
     for stage, rules, paper_s, unit in STAGES:
-        per_rule = {}
+        per_rule, memory = {}, []
         for rule in rules:
             times = {}
             for path in benchmarks.get(rule, ()):
                 drawing, job = job_of(path, rule)
-                times[job if len(rules) == 1 else drawing] = read_benchmark_seconds(path)
+                times[job if len(rules) == 1 else drawing], rss = read_benchmark(path)
+                if rss is not None:
+                    memory.append(rss)
             per_rule[rule] = times
         present = [rule for rule in rules if per_rule[rule]]
         if present and len(present) == len(rules):
@@ -177,6 +193,7 @@ def stage_times(benchmarks: Mapping[str, Sequence[str | Path]]) -> list[dict[str
             "sd_s": round(float(seconds.std(ddof=1)), 3) if len(seconds) > 1 else (0.0 if len(seconds) else None),
             "min_s": round(float(seconds.min()), 3) if len(seconds) else None,
             "max_s": round(float(seconds.max()), 3) if len(seconds) else None,
+            "peak_rss_mb": round(max(memory), 1) if memory and len(seconds) else None,
             "paper_s": paper_s,
             "seconds": [round(float(s), 3) for s in seconds],
         })
@@ -189,14 +206,14 @@ def _cell(value: Any) -> str:
 
 def timings_markdown(rows: Sequence[Mapping[str, Any]], setting: str) -> str:
     """The timing table as markdown, with the run's evolution setting under it."""
-    lines = ["| stage | one time is | jobs | mean (s) | sd (s) | min (s) | max (s) | paper (s) |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| stage | one time is | jobs | mean (s) | sd (s) | min (s) | max (s) | peak memory of a job (MB) "
+             "| paper (s) |", "|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         if row["n"] == 0:
-            lines.append(f"| {row['stage']} | {row['unit']} | 0 | not run | | | | {row['paper_s']:g} |")
+            lines.append(f"| {row['stage']} | {row['unit']} | 0 | not run | | | | | {row['paper_s']:g} |")
             continue
         lines.append(f"| {row['stage']} | {row['unit']} | {row['n']} | " + " | ".join(
-            _cell(row[k]) for k in ("mean_s", "sd_s", "min_s", "max_s")) + f" | {row['paper_s']:g} |")
+            _cell(row[k]) for k in ("mean_s", "sd_s", "min_s", "max_s", "peak_rss_mb")) + f" | {row['paper_s']:g} |")
     lines += ["", f"Measured by Snakemake's benchmark files, on a shared machine (under load). {setting}"]
     return "\n".join(lines) + "\n"
 

@@ -206,6 +206,7 @@ def test_stage_times_add_a_stages_rules_per_drawing(tmp_path):
     assert rows["triangulation + skinning"]["n"] == 0 and rows["triangulation + skinning"]["mean_s"] is None
     text = summarise_study.timings_markdown(list(rows.values()), "Setting.")
     assert "| extraction + skeleton | per drawing | 2 | 2 |" in text and "not run" in text
+    assert extraction["peak_rss_mb"] == 1.0, "the largest max_rss of the stage's jobs"
 
 
 def test_a_broken_benchmark_file_is_an_error_naming_it(tmp_path):
