@@ -15,6 +15,7 @@ rows are left out.
 
 import argparse
 import csv
+import functools
 import io
 import logging
 import sys
@@ -36,7 +37,7 @@ def _describe(error: jsonschema.ValidationError) -> str:
     column = "/".join(str(p) for p in error.absolute_path)
     if error.validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
-        return f"missing column {missing!r}"
+        return f"missing or empty column {missing!r}"
     if error.validator == "enum":
         return f"column {column!r}: unknown answer {error.instance!r} (expected one of {', '.join(error.validator_value)})"
     if error.validator == "pattern" and column == QUESTIONS["emotions"][0]:
@@ -46,9 +47,15 @@ def _describe(error: jsonschema.ValidationError) -> str:
     return f"column {column!r}: {error.message}"
 
 
+@functools.lru_cache(maxsize=1)
+def row_validator() -> jsonschema.Draft202012Validator:
+    """The validator of a questionnaire row (workflow/schemas/questionnaire.schema.yaml)."""
+    return jsonschema.Draft202012Validator(schema("questionnaire"))
+
+
 def check_row(cells: dict[str, Any], drawings: Iterable[str]) -> list[str]:
     """The reasons a row (header -> cell text; a short row's missing cells absent) is bad; empty when good."""
-    validator = jsonschema.Draft202012Validator(schema("questionnaire"))
+    validator = row_validator()
     # An empty required cell counts as missing: Google Forms leaves unanswered questions empty.
     present = {key: value for key, value in cells.items() if value not in (None, "") or key == COMMENTS
                or key == QUESTIONS["emotions"][0]}

@@ -109,12 +109,12 @@ def test_a_good_export_is_read_as_written(tmp_path):
 
 
 @pytest.mark.parametrize("row, reason", [
-    (good_row()[:5], "missing column"),
+    (good_row()[:5], "missing or empty column 'I like my character"),
     (good_row(satisfaction="Very Satisfied"), "unknown answer 'Very Satisfied'"),
     (good_row(satisfaction=" Satisfied"), "unknown answer ' Satisfied'"),
     (good_row(drawing="99_unicorn"), "drawing '99_unicorn' is not in the drawings folder"),
     (good_row(emotions="joy, fun, surprise, fear"), "more than three emotions"),
-    (good_row()[:2] + [""] + good_row()[3:], "missing column 'Drawing'"),
+    (good_row()[:2] + [""] + good_row()[3:], "missing or empty column 'Drawing'"),
     (good_row() + ["extra"], "more than the header's"),
 ], ids=["short row", "wrong case label", "padded label", "unknown drawing", "four emotions", "empty drawing",
         "extra field"])
