@@ -101,6 +101,9 @@ def likert_png(counts: Mapping[str, np.ndarray]) -> bytes:
         axes.legend([handles[i] for i in order], [labels[i] for i in order], fontsize=7, ncol=5,
                     loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
         axes.grid(True, axis="x", alpha=0.3)
+    if total == 0:
+        bottom.text(0.5, 0.5, "no responses passed their check (see percentages.md)", ha="center", va="center",
+                    fontsize=11, color="0.4", transform=bottom.transAxes)
     limit = max(total * 0.75, 1)
     bottom.set_xlim(-limit, limit)
     ticks = bottom.get_xticks()
@@ -164,11 +167,15 @@ def word_cloud_png(counts: Sequence[tuple[str, int]], title: str = "") -> bytes:
         else:
             text.remove()
             log.warning("no room for %r in the word cloud", word)
+    if not counts:
+        axes.text(0.5, 0.5, "no emotions were named (no responses passed their check)", ha="center",
+                  va="center", fontsize=11, color="0.4")
     handles = [plt.Line2D([], [], marker="s", linestyle="", color=colour, label=name)
                for name, colour in VALENCE_COLOURS.items()
                if any(EMOTION_VALENCE.get(w, "other") == name for w, _ in counts)]
-    figure.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False,
-                  title="emotion", title_fontsize=8)
+    if handles:
+        figure.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False,
+                      title="emotion", title_fontsize=8)
     total = sum(count for _, count in counts)
     figure.suptitle(title or f"Emotions named ({total} words; larger = named more often)", fontsize=10)
     return figure_png(figure)

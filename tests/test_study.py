@@ -366,3 +366,17 @@ def test_the_study_section_of_the_configs():
     assert (REPO / paper["study"]["responses"]).is_dir()
     assert paper["study"]["pipeline_drawing"] in DRAWINGS
     assert set(AGREEMENT) & set(SATISFACTION) == {"Neutral"}
+
+
+def test_figures_and_tables_of_no_responses(tmp_path):
+    """Every questionnaire row left out (or none given) still gives figures that say so, not a crash."""
+    path = tmp_path / "responses.json"
+    artifacts.write_json(path, {"format": "doodlewalk.responses/1", "responses": [],
+                                "problems": [{"file": "x.csv", "line": 2, "reason": "missing or empty column 'Drawing'"}]})
+    plot_study.plot_likert(path, tmp_path / "likert.png")
+    plot_study.plot_emotions(path, tmp_path / "emotions.png", tmp_path / "emotions.csv")
+    summarise_study.summarise_responses(path, tmp_path / "p.csv", tmp_path / "p.md")
+    assert is_png((tmp_path / "likert.png").read_bytes()) and is_png((tmp_path / "emotions.png").read_bytes())
+    markdown = (tmp_path / "p.md").read_text()
+    assert "no responses" in markdown and "x.csv:2: missing or empty column 'Drawing'" in markdown
+    assert plot_examples.examples_per_level([], {})[0]["note"] == "nobody gave this answer"

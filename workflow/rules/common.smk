@@ -189,11 +189,10 @@ def pipeline_inputs(wildcards):
 
 def study_targets(wildcards):
     """The study's tables and figures in results/study/; those needing a stage not yet in the workflow are left out."""
-    targets = [
-        "results/study/timings.csv",
-        "results/study/timings.png",
-        "results/study/fitness_curves.png",
-    ]
+    targets = ["results/study/timings.csv", "results/study/timings.png"]
+    accepted = accepted_drawings(wildcards)
+    if accepted:
+        targets.append("results/study/fitness_curves.png")
     if response_exports():
         targets += [
             "results/study/percentages.csv",
@@ -206,7 +205,7 @@ def study_targets(wildcards):
         logger.warning(
             f"no questionnaire exports (*.csv) in {STUDY['responses']}: no questionnaire figures"
         )
-    if all(
+    if accepted and all(
         rule_defined(name) for name in ["triangulate_drawing", "export_character", "render_preview"]
     ):
         targets.append("results/study/pipeline.png")
