@@ -60,14 +60,17 @@ def bone_colours(n: int) -> np.ndarray:
 
 
 def read_gif_frames(path: str | Path, count: int, height_px: int = 160) -> list[np.ndarray]:
-    """``count`` frames spread evenly over a GIF (first and last included), RGB uint8, ``height_px`` high.
+    """``count`` frames spread evenly over a GIF, from its first, RGB uint8, ``height_px`` high.
+
+    The preview GIF is one loop (its last frame leads back to the first), so the frames are
+    taken at ``k * n / count`` and the loop's end is not shown twice.
 
     Transparent pixels are shown on white. A file that is not a readable GIF raises ArtifactError.
     """
     try:
         with Image.open(path) as gif:
             total = getattr(gif, "n_frames", 1)
-            wanted = sorted(set(np.linspace(0, total - 1, max(count, 1)).round().astype(int).tolist()))
+            wanted = sorted(set(np.floor(np.arange(max(count, 1)) * total / max(count, 1)).astype(int).tolist()))
             frames = []
             for index, frame in enumerate(ImageSequence.Iterator(gif)):
                 if index in wanted:
@@ -355,13 +358,17 @@ def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | 
     if record.get("status") != "accepted":
         raise ArtifactError(f"{paths['record']}: the drawing was not accepted, it has no pipeline to show")
     skeleton = read_skeleton(paths["skeleton"])
+    skin = read_glb_skin(paths["glb"])
+    if skin["bones"].size and skin["bones"].max() >= len(skeleton["bones"]):
+        raise ArtifactError(f"{paths['glb']}: skins bone {int(skin['bones'].max())}, but {paths['skeleton']} has "
+                            f"{len(skeleton['bones'])} bones (the GLB was built from another skeleton)")
     photo, photo_scale = read_photo(paths["photo"])
     figure = pipeline_png(
         drawing=str(skeleton.get("drawing", Path(paths["skeleton"]).parent.name)),
         photo=photo, mask=read_mask(paths["mask"]), sprite=read_sprite(paths["sprite"]),
         sprite_box=record["sprite_box"], sprite_scale=float(record.get("sprite_scale", 1.0)),
         skeleton=skeleton, plan=creature.plan_creature(skeleton, physics), mesh=read_mesh(paths["mesh"]),
-        skin=read_glb_skin(paths["glb"]), frames=read_gif_frames(paths["preview"], frame_count, height_px=200),
+        skin=skin, frames=read_gif_frames(paths["preview"], frame_count, height_px=200),
         photo_scale=photo_scale)
     write_bytes(output, figure)
 

@@ -380,3 +380,13 @@ def test_figures_and_tables_of_no_responses(tmp_path):
     markdown = (tmp_path / "p.md").read_text()
     assert "no responses" in markdown and "x.csv:2: missing or empty column 'Drawing'" in markdown
     assert plot_examples.examples_per_level([], {})[0]["note"] == "nobody gave this answer"
+
+
+def test_a_glb_of_another_skeleton_is_an_error_naming_both(tmp_path):
+    pytest.importorskip("doodlewalk.mesh_format", reason="the mesh stage (doodlewalk.mesh_format) is not merged yet")
+    from doodlewalk import creature
+
+    paths = study_artifacts.make_drawing_artifacts(tmp_path)
+    artifacts.write_skeleton(paths["skeleton"], creature.example_skeleton("blob"))
+    with pytest.raises(artifacts.ArtifactError, match="another skeleton"):
+        plot_examples.plot_pipeline(paths, None, tmp_path / "pipeline.png", 4)
