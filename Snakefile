@@ -25,4 +25,5 @@ rule all:
     input:
         final_targets,
         study_targets,
+        study_drawing_targets,
         "results/drawings.tsv",

@@ -137,6 +137,9 @@ def test_the_study_figures_tables_and_report_are_built(small_run):
     assert "session.csv:4:" in (study / "percentages.md").read_text()
     timings = (study / "timings.csv").read_text()
     assert "extraction + skeleton" in timings and "physics (evolution)" in timings
+    # A photo added since the run (its extraction, a checkpoint, is pending) must not hide the study's
+    # figures from the report (regression: they were all in one input function with the drawings' ones).
+    shutil.copy(REPO / "study" / "drawings" / "05_bird_pencil.jpg", work / "drawings" / "05_bird_pencil.jpg")
     report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
     assert report.returncode == 0, report.stderr[-3000:]
     html = (work / "results" / "report.html").read_text(errors="replace")
@@ -177,7 +180,7 @@ def test_the_example_figures_are_built_once_their_stages_exist(tmp_path):
         "include: 'stand_in_stages.smk'",
         # Only the study's targets: the other stages' real rules are not included here.
         "rule all:",
-        "    input: study_targets",
+        "    input: study_targets, study_drawing_targets",
     ]) + "\n")
     config = yaml.safe_load((REPO / "config" / "ci.yaml").read_text())
     config.update(drawings=str(REPO / "study" / "drawings"), select=["03_quadruped_marker"],

@@ -188,11 +188,12 @@ def pipeline_inputs(wildcards):
 
 
 def study_targets(wildcards):
-    """The study's tables and figures in results/study/; those needing a stage not yet in the workflow are left out."""
+    """The study's tables and figures in results/study/ that do not depend on which drawings are accepted.
+
+    Those that do are in study_drawing_targets: kept apart, so a drawing whose extraction has not
+    run yet (a pending checkpoint) does not hide the questionnaire's figures from the report.
+    """
     targets = ["results/study/timings.csv", "results/study/timings.png"]
-    accepted = accepted_drawings(wildcards)
-    if accepted:
-        targets.append("results/study/fitness_curves.png")
     if response_exports():
         targets += [
             "results/study/percentages.csv",
@@ -205,7 +206,15 @@ def study_targets(wildcards):
         logger.warning(
             f"no questionnaire exports (*.csv) in {STUDY['responses']}: no questionnaire figures"
         )
-    if accepted and all(
+    return targets
+
+
+def study_drawing_targets(wildcards):
+    """The study's figures that need an accepted drawing; those needing a stage not yet in the workflow are left out."""
+    if not accepted_drawings(wildcards):
+        return []
+    targets = ["results/study/fitness_curves.png"]
+    if all(
         rule_defined(name) for name in ["triangulate_drawing", "export_character", "render_preview"]
     ):
         targets.append("results/study/pipeline.png")
