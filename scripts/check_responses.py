@@ -39,7 +39,8 @@ def _describe(error: jsonschema.ValidationError) -> str:
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return f"missing or empty column {missing!r}"
     if error.validator == "enum":
-        return f"column {column!r}: unknown answer {error.instance!r} (expected one of {', '.join(error.validator_value)})"
+        expected = ", ".join(error.validator_value)
+        return f"column {column!r}: unknown answer {error.instance!r} (expected one of {expected})"
     if error.validator == "pattern" and column == QUESTIONS["emotions"][0]:
         return f"column {column!r}: more than three emotions in {error.instance!r}"
     if error.validator == "additionalProperties":

@@ -351,7 +351,10 @@ def read_sprite(path: str | Path) -> np.ndarray:
 
 def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | None, output: str | Path,
                   frame_count: int) -> None:
-    """Read one drawing's artifacts (keys photo, mask, record, sprite, skeleton, mesh, glb, preview), write the figure."""
+    """Read one drawing's artifacts and write the pipeline figure.
+
+    ``paths`` has the keys photo, mask, record (character.json), sprite, skeleton, mesh, glb, preview.
+    """
     from doodlewalk.mesh_format import read_mesh
 
     record = read_json(paths["record"])

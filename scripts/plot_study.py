@@ -75,7 +75,8 @@ def likert_png(counts: Mapping[str, np.ndarray]) -> bytes:
     plt = _pyplot()
     total = int(max(c.sum() for c in counts.values())) if counts else 0
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(10.0, 5.0), dpi=110, height_ratios=[1, 3], sharex=True)
-    panels = ((top, ("satisfaction",), SATISFACTION), (bottom, ("draw_more", "new_ideas", "prefer_animated"), AGREEMENT))
+    panels = ((top, ("satisfaction",), SATISFACTION),
+              (bottom, ("draw_more", "new_ideas", "prefer_animated"), AGREEMENT))
     for axes, keys, scale in panels:
         for y, key in enumerate(keys):
             lefts = diverging_lefts(counts[key])
@@ -193,7 +194,8 @@ def fitness_per_drawing(genome_paths: Sequence[str | Path]) -> dict[str, dict[st
     generations = None
     for path in genome_paths:
         with np.load(path, allow_pickle=False) as data:
-            best, mean, drawing = data["best_fitness"].astype(float), data["mean_fitness"].astype(float), str(data["drawing"])
+            best, mean = data["best_fitness"].astype(float), data["mean_fitness"].astype(float)
+            drawing = str(data["drawing"])
         if generations is None:
             generations = len(best)
         if len(best) != generations:

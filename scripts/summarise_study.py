@@ -219,7 +219,10 @@ def timings_markdown(rows: Sequence[Mapping[str, Any]], setting: str) -> str:
 
 
 def timings_png(rows: Sequence[Mapping[str, Any]], setting: str) -> bytes:
-    """PNG bytes: per stage, every job's time (dots), our mean and sd (bar, whisker), the paper's (diamond); log axis."""
+    """PNG bytes: per stage, every job's time (dots), our mean and sd (dot, whisker), the paper's (diamond).
+
+    The time axis is logarithmic (the stages differ by two orders of magnitude).
+    """
     import matplotlib
 
     matplotlib.use("Agg")

@@ -371,8 +371,8 @@ def test_the_study_section_of_the_configs():
 def test_figures_and_tables_of_no_responses(tmp_path):
     """Every questionnaire row left out (or none given) still gives figures that say so, not a crash."""
     path = tmp_path / "responses.json"
-    artifacts.write_json(path, {"format": "doodlewalk.responses/1", "responses": [],
-                                "problems": [{"file": "x.csv", "line": 2, "reason": "missing or empty column 'Drawing'"}]})
+    problem = {"file": "x.csv", "line": 2, "reason": "missing or empty column 'Drawing'"}
+    artifacts.write_json(path, {"format": "doodlewalk.responses/1", "responses": [], "problems": [problem]})
     plot_study.plot_likert(path, tmp_path / "likert.png")
     plot_study.plot_emotions(path, tmp_path / "emotions.png", tmp_path / "emotions.csv")
     summarise_study.summarise_responses(path, tmp_path / "p.csv", tmp_path / "p.md")
