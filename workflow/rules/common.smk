@@ -153,9 +153,14 @@ def stage_benchmarks(wildcards):
     drawings = accepted_drawings(wildcards)
     files = {}
     for name in TIMED_RULES:
-        if rule_defined(name):
-            pattern = strip_wildcard_constraints(str(workflow.get_rule(name).benchmark))
-            files[name] = sorted(set(expand(pattern, drawing=drawings, seed=config["seeds"])))
+        if not rule_defined(name):
+            continue
+        benchmark = workflow.get_rule(name).benchmark
+        if benchmark is None:
+            logger.warning(f"rule {name} has no benchmark: the timing table leaves it out")
+            continue
+        pattern = strip_wildcard_constraints(str(benchmark))
+        files[name] = sorted(set(expand(pattern, drawing=drawings, seed=config["seeds"])))
     return files
 
 
