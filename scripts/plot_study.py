@@ -11,9 +11,9 @@ Three rules use this script:
   generation averaged over all drawings, with the spread (the paper's Figure 2).
 
 The word cloud is laid out here with matplotlib rather than with the ``wordcloud`` package: the
-study names about twenty distinct words, so a deterministic spiral placement is a few lines,
-needs no new compiled dependency, and lets the colour say something (positive, neutral or
-negative emotion) instead of being random.
+study names about twenty distinct words, so a deterministic spiral placement is a few dozen
+lines and needs no new compiled dependency; the colour says whether an emotion is positive,
+neutral or negative.
 """
 
 
