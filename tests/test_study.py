@@ -390,3 +390,13 @@ def test_a_glb_of_another_skeleton_is_an_error_naming_both(tmp_path):
     artifacts.write_skeleton(paths["skeleton"], creature.example_skeleton("blob"))
     with pytest.raises(artifacts.ArtifactError, match="another skeleton"):
         plot_examples.plot_pipeline(paths, None, tmp_path / "pipeline.png", 4)
+
+
+def test_windows_line_endings_and_a_byte_order_mark_are_read(tmp_path):
+    path = tmp_path / "excel.csv"
+    text = export_text([good_row(), good_row(drawing="99_unicorn"), good_row("13_stick_figure_marker")])
+    path.write_bytes(b"\xef\xbb\xbf" + text.replace("\n", "\r\n").encode("utf-8"))
+    document = check_responses.check_responses([path], DRAWINGS)
+    assert [r["line"] for r in document["responses"]] == [2, 4]
+    assert [p["line"] for p in document["problems"]] == [3]
+    assert document["responses"][0]["timestamp"] == "2019/11/12 9:49:37 AM GMT+1"
