@@ -314,8 +314,10 @@ def pipeline_png(drawing: str, photo: np.ndarray, mask: np.ndarray, sprite: np.n
     positions = np.asarray(skin["positions_m"], dtype=float)
     per_vertex = vertex_colours(np.asarray(skin["bones"]), np.asarray(skin["weights"]), colours)
     faces = np.asarray(skin["triangles"], dtype=int)
-    weight_axis.add_collection(PolyCollection(positions[faces], facecolors=per_vertex[faces].mean(axis=1),
-                                              edgecolors="none"))
+    face_colours = per_vertex[faces].mean(axis=1)
+    # Edges in the faces' own colours: without them antialiasing leaves hairline seams between triangles.
+    weight_axis.add_collection(PolyCollection(positions[faces], facecolors=face_colours, edgecolors=face_colours,
+                                              linewidths=0.3))
     bones_world = world_from_pixels(segments_px.reshape(-1, 2), plan.origin_px, plan.pixels_per_metre)
     weight_axis.add_collection(LineCollection(bones_world.reshape(-1, 2, 2), colors="black", linewidths=0.8))
     low, high = positions.min(axis=0), positions.max(axis=0)

@@ -14,6 +14,7 @@ import yaml
 from PIL import Image
 
 from doodlewalk import artifacts
+from doodlewalk.mesh_format import read_mesh
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -88,6 +89,11 @@ def test_good_drawings_have_every_artifact(small_run):
         assert (folder / "fitness.png").stat().st_size > 0
         motion = artifacts.read_motion(folder / "motion.json")
         assert [s["seed"] for s in motion["seeds"]] == config["seeds"] and motion["bones"] == len(skeleton["bones"])
+        mesh = read_mesh(folder / "mesh.obj")
+        assert mesh["drawing"] == name and len(mesh["triangles"]) > 0
+        centres = mesh["vertices_px"][mesh["triangles"]].mean(axis=1)
+        assert mask[centres[:, 1].astype(int), centres[:, 0].astype(int)].mean() > 0.95
+        assert (folder / "mesh.png").stat().st_size > 0
         for seed in config["seeds"]:
             with np.load(folder / f"seed{seed}" / "genome.npz") as genome:
                 assert len(genome["best_fitness"]) == config["evolution"]["generations"]
@@ -150,37 +156,31 @@ def test_the_study_figures_tables_and_report_are_built(small_run):
 
 
 def test_the_example_figures_are_built_once_their_stages_exist(tmp_path):
-    """Figures 8 and 1 join rule all when the preview (and mesh, export) rules exist: stand-ins here."""
-    have_mesh_format = (REPO / "scripts" / "doodlewalk" / "mesh_format.py").exists()
-    stand_ins = [
-        "rule render_preview:",
-        "    input: sprite='results/{drawing}/sprite.png'",
-        "    output: 'results/{drawing}/preview.gif'",
-        "    run:",
-        "        import numpy, PIL.Image, study_artifacts",
-        "        study_artifacts.write_gif(Path(output[0]), numpy.asarray(PIL.Image.open(input.sprite)), 6)",
-    ]
-    if have_mesh_format:
+    """Figures 8 and 1 join rule all once the preview, mesh and export rules exist.
+
+    Every stage's real rules are included; a stage not merged yet (the preview) is stood in for
+    by a rule that writes a GIF of the sprite.
+    """
+    rule_files = sorted((REPO / "workflow" / "rules").glob("*.smk"))
+    defined = "\n".join(path.read_text() for path in rule_files)
+    stand_ins = []
+    if "rule render_preview:" not in defined:
         stand_ins += [
-            "rule triangulate_drawing:",
-            "    input: skeleton='results/{drawing}/skeleton.json'",
-            "    output: mesh='results/{drawing}/mesh.obj', glb='results/{drawing}/{drawing}.glb'",
+            "rule render_preview:",
+            "    input: sprite='results/{drawing}/sprite.png'",
+            "    output: 'results/{drawing}/preview.gif'",
             "    run:",
-            "        import shutil, study_artifacts",
-            "        made = study_artifacts.make_drawing_artifacts(Path(output.mesh).parent / 'stand_in')",
-            "        shutil.copy(made['mesh'], output.mesh)",
-            "        shutil.copy(made['glb'], output.glb)",
-            "rule export_character:",
-            "    output: touch('results/export_stand_in.txt')",
+            "        import numpy, PIL.Image, study_artifacts",
+            "        study_artifacts.write_gif(Path(output[0]), numpy.asarray(PIL.Image.open(input.sprite)), 6)",
         ]
     (tmp_path / "stand_in_stages.smk").write_text("\n".join(stand_ins) + "\n")
+    order = ["common.smk"] + [p.name for p in rule_files if p.name not in ("common.smk", "study.smk")] + ["study.smk"]
     (tmp_path / "Snakefile").write_text("\n".join([
         f"configfile: '{REPO}/config/config.yaml'",
         f"report: '{REPO}/workflow/report/workflow.rst'",
-        *[f"include: '{REPO}/workflow/rules/{name}.smk'" for name in
-          ["common", "extraction", "skeleton", "evolution", "study"]],
+        *[f"include: '{REPO}/workflow/rules/{name}'" for name in order],
         "include: 'stand_in_stages.smk'",
-        # Only the study's targets: the other stages' real rules are not included here.
+        # Only the study's targets: the gallery and other final targets are not the point here.
         "rule all:",
         "    input: study_targets, study_drawing_targets",
     ]) + "\n")
@@ -198,4 +198,5 @@ def test_the_example_figures_are_built_once_their_stages_exist(tmp_path):
     log = (tmp_path / "logs" / "plot_satisfaction_examples" / "plot_satisfaction_examples.log").read_text()
     assert "Very satisfied: 03_quadruped_marker" in log, "the only animated drawing is its level's example"
     assert "Very dissatisfied: None (nobody gave this answer)" in log
-    assert (tmp_path / "results" / "study" / "pipeline.png").exists() == have_mesh_format
+    has_mesh_and_export = "rule triangulate_drawing:" in defined and "rule export_character:" in defined
+    assert (tmp_path / "results" / "study" / "pipeline.png").exists() == has_mesh_and_export

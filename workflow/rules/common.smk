@@ -29,14 +29,18 @@ wildcard_constraints:
     seed=r"\d+",
 
 
-# Files of an accepted drawing that the workflow builds, per drawing.
+# Files of an accepted drawing that the workflow builds, per drawing; "{drawing}"
+# in a name is the drawing's name (its GLB is named after it).
 DRAWING_ARTIFACTS = [
     "mask.png",
     "sprite.png",
     "skeleton.json",
     "skeleton.png",
     "fitness.png",
+    "mesh.obj",
+    "mesh.png",
     "motion.json",
+    "{drawing}.glb",
 ]
 
 
@@ -71,11 +75,11 @@ def accepted_drawings(wildcards):
 
 def final_targets(wildcards):
     """Every artifact of every accepted drawing."""
-    return expand(
-        "results/{drawing}/{artifact}",
-        drawing=accepted_drawings(wildcards),
-        artifact=DRAWING_ARTIFACTS,
-    )
+    return [
+        f"results/{drawing}/{artifact.format(drawing=drawing)}"
+        for drawing in accepted_drawings(wildcards)
+        for artifact in DRAWING_ARTIFACTS
+    ]
 
 
 def all_character_records(wildcards):
@@ -157,7 +161,7 @@ def stage_benchmarks(wildcards):
             continue
         benchmark = workflow.get_rule(name).benchmark
         if benchmark is None:
-            logger.warning(f"rule {name} has no benchmark: the timing table leaves it out")
+            logger.warning(f"{name} has no benchmark directive, so the timing table leaves it out")
             continue
         pattern = strip_wildcard_constraints(str(benchmark))
         files[name] = sorted(set(expand(pattern, drawing=drawings, seed=config["seeds"])))
