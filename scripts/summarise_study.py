@@ -18,6 +18,7 @@ import io
 import logging
 import math
 import sys
+import textwrap
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -227,8 +228,9 @@ def timings_png(rows: Sequence[Mapping[str, Any]], setting: str) -> bytes:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
-    figure, axes = plt.subplots(figsize=(7.5, 3.4), dpi=110)
+    figure, axes = plt.subplots(figsize=(8.0, 3.8), dpi=110)
     labels = []
     for y, row in enumerate(rows):
         labels.append(f"{row['stage']}\n({row['unit']})")
@@ -246,11 +248,15 @@ def timings_png(rows: Sequence[Mapping[str, Any]], setting: str) -> bytes:
                      label="the paper" if y == 0 else None)
         axes.annotate(f"paper {row['paper_s']:g} s", (row["paper_s"], y), xytext=(0, -14),
                       textcoords="offset points", ha="center", fontsize=7, color="#c0392b")
+    values = [row["paper_s"] for row in rows] + [t for row in rows for t in row["seconds"] if t > 0]
+    axes.set_xlim(min(values) / 1.8, max(values) * 1.8)  # room for the labels at both ends
     axes.set_ylim(len(rows) - 0.5, -0.6)
     axes.set_yticks(range(len(rows)), labels, fontsize=8)
     axes.set_xscale("log")
+    axes.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda value, _: f"{value:g}"))
     axes.set_xlabel("wall time (s, log scale)")
-    axes.set_title(f"Time per stage, this run beside the paper's\n{setting}", fontsize=9)
+    wrapped = "\n".join(textwrap.wrap(setting, 95))
+    axes.set_title(f"Time per stage, this run beside the paper's\n{wrapped}", fontsize=9)
     axes.grid(True, axis="x", which="both", alpha=0.3)
     axes.legend(fontsize=7, loc="lower right")
     figure.tight_layout()
