@@ -29,7 +29,10 @@ def creature_mask(skeleton: dict) -> np.ndarray:
 
 
 def grid_mesh(mask: np.ndarray, step: int = 8) -> tuple[np.ndarray, np.ndarray]:
-    """(vertices_px (V, 2), triangles (T, 3)): a Delaunay mesh of grid points inside the mask, clockwise in pixels."""
+    """(vertices_px (V, 2), triangles (T, 3)): a Delaunay mesh of grid points inside the mask.
+
+    Triangles have a positive signed area (b - a) x (c - a) in pixel coordinates, as mesh.obj's are.
+    """
     ys, xs = np.nonzero(mask[::step, ::step])
     points = np.stack([xs * step, ys * step], axis=1).astype(float)
     triangles = Delaunay(points).simplices
