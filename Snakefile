@@ -20,6 +20,7 @@ include: "workflow/rules/evolution.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/motion.smk"
 include: "workflow/rules/export.smk"
+include: "workflow/rules/preview.smk"
 include: "workflow/rules/study.smk"
 
 

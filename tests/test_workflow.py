@@ -100,6 +100,20 @@ def test_good_drawings_have_every_artifact(small_run):
         assert not list(folder.rglob(".*.part*")), "no temporary files are left"
 
 
+def test_every_character_has_its_preview_and_the_gallery_shows_it(small_run):
+    work, _, _ = small_run
+    results = work / "results"
+    names = sorted(p.parent.name for p in results.glob("*/skeleton.json"))
+    page = (results / "index.html").read_text(encoding="utf-8")
+    for name in names:
+        with Image.open(results / name / "preview.gif") as gif:
+            assert gif.n_frames >= 2 and gif.info["loop"] == 0
+        assert (results / name / "preview.mp4").stat().st_size > 0
+        assert f'src="{name}/preview.gif"' in page and f'href="{name}/{name}.glb"' in page
+    for bad in ["empty", "page", "blank"]:
+        assert f"<strong>{bad}</strong>" in page, "refused photos are listed with their reasons"
+
+
 def test_adding_a_photo_processes_only_that_drawing(small_run):
     work, _, config = small_run
     extra = sorted((REPO / "study" / "drawings").iterdir())
@@ -136,7 +150,9 @@ def test_character_records_are_valid_json(small_run):
 def test_the_study_figures_tables_and_report_are_built(small_run):
     work, result, _ = small_run
     study = work / "results" / "study"
-    for name in ["likert.png", "emotions.png", "fitness_curves.png", "timings.png"]:
+    figures = ["likert.png", "emotions.png", "fitness_curves.png", "timings.png", "satisfaction_examples.png",
+               "pipeline.png"]
+    for name in figures:
         assert Image.open(study / name).format == "PNG", name
     with open(study / "percentages.csv", newline="") as handle:
         percentages = list(csv.DictReader(handle))
@@ -151,7 +167,7 @@ def test_the_study_figures_tables_and_report_are_built(small_run):
     report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
     assert report.returncode == 0, report.stderr[-3000:]
     html = (work / "results" / "report.html").read_text(errors="replace")
-    for name in ["likert.png", "emotions.png", "fitness_curves.png", "timings.png", "percentages.csv"]:
+    for name in [*figures, "percentages.csv", "timings.csv"]:
         assert name in html, f"the report lacks {name}"
 
 

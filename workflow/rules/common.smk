@@ -41,6 +41,22 @@ DRAWING_ARTIFACTS = [
     "mesh.png",
     "motion.json",
     "{drawing}.glb",
+    "preview.gif",
+    "preview.mp4",
+]
+
+# Files of an accepted drawing that the gallery page shows or links to (names as
+# in DRAWING_ARTIFACTS).
+GALLERY_FILES = [
+    "preview.gif",
+    "preview.mp4",
+    "{drawing}.glb",
+    "motion.json",
+    "sprite.png",
+    "mask.png",
+    "skeleton.png",
+    "mesh.png",
+    "mesh.obj",
 ]
 
 
@@ -74,11 +90,21 @@ def accepted_drawings(wildcards):
 
 
 def final_targets(wildcards):
-    """Every artifact of every accepted drawing."""
-    return [
+    """Every artifact of every accepted drawing, and the gallery page."""
+    artifacts = [
         f"results/{drawing}/{artifact.format(drawing=drawing)}"
         for drawing in accepted_drawings(wildcards)
         for artifact in DRAWING_ARTIFACTS
+    ]
+    return artifacts + ["results/index.html"]
+
+
+def gallery_files(wildcards):
+    """Every file the gallery page shows or links to, of every accepted drawing."""
+    return [
+        f"results/{drawing}/{name.format(drawing=drawing)}"
+        for drawing in accepted_drawings(wildcards)
+        for name in GALLERY_FILES
     ]
 
 
