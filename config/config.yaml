@@ -236,3 +236,12 @@ preview:
   ground_colour: "#6b6258"
   # H.264 quality of the MP4 (lower: better and larger).
   mp4_crf: 20
+
+study:
+  # Folder of the questionnaire's Google Forms exports (*.csv); the shipped
+  # set is reconstructed from the paper's figures (study/responses/README.md).
+  responses: study/responses
+  # The drawing shown stage by stage in the pipeline figure (Figure 1).
+  pipeline_drawing: 03_quadruped_marker
+  # Frames per film strip (Figures 1 and 8).
+  strip_frames: 6
