@@ -197,11 +197,13 @@ motion:
   min_motion_rad: 0.01
   # A motion that is not periodic loops over its best-matching 2 to 4 s.
   aperiodic_loop_s: 2.0
-  # The seed with the highest distance^1 x periodicity^1 x pose^1 wins (a seed
-  # ended by the speed, height or jitter rule ranks last).
+  # The seed with the highest distance^1 x (0.2 + 0.8 periodicity)^1 x pose^1
+  # wins (a seed ended by the speed, height or jitter rule ranks last); a motion
+  # that never repeats keeps 0.2 of the periodicity factor, so it still ranks.
   weight_distance: 1.0
   weight_periodicity: 1.0
   weight_pose: 1.0
+  periodicity_floor: 0.2
 
 skinning:
   # Each vertex follows at most four bones, weighted by a Gaussian of its walking

@@ -13,8 +13,10 @@ The pose signal
     pose: it is left out.
 
 Score (per seed; the seed with the highest wins)
-    ``score = distance ** weight_distance * periodicity ** weight_periodicity
-    * pose ** weight_pose`` where
+    ``score = distance ** weight_distance * rhythm ** weight_periodicity
+    * pose ** weight_pose`` where ``rhythm = periodicity_floor + (1 - periodicity_floor) *
+    periodicity`` (so a motion with no period still ranks by its distance and pose, at
+    ``periodicity_floor`` of a perfectly periodic one's score) and
 
     * ``distance`` = |the centre of mass's horizontal displacement| over the replay (to the
       run's early end, if it has one, as the fitness measures it) / the creature's body
@@ -108,6 +110,8 @@ class MotionSettings:
     aperiodic_loop_s: the loop of a motion that is not periodic lasts at least this long
         (up to max_period_s), in seconds, when the replay is long enough.
     weight_distance, weight_periodicity, weight_pose: exponents of the score's three factors.
+    periodicity_floor: the periodicity factor of a motion with no period (periodicity 0); a
+        periodicity p counts as floor + (1 - floor) p.
     """
 
     fps: float = 30.0
@@ -124,6 +128,7 @@ class MotionSettings:
     weight_distance: float = 1.0
     weight_periodicity: float = 1.0
     weight_pose: float = 1.0
+    periodicity_floor: float = 0.2
 
 
 # --------------------------------------------------------------------------------------
@@ -453,8 +458,10 @@ def analyse_seed(skeleton: Mapping[str, Any], genome: Mapping[str, Any], setting
 
 
 def seed_score(body_lengths: float, periodicity: float, pose: float, settings: MotionSettings) -> float:
-    """``body_lengths ** w_d * periodicity ** w_p * pose ** w_c`` (see the module docstring)."""
-    return (max(body_lengths, 0.0) ** settings.weight_distance * max(periodicity, 0.0) ** settings.weight_periodicity
+    """``body_lengths ** w_d * rhythm ** w_p * pose ** w_c`` (see the module docstring)."""
+    floor = settings.periodicity_floor
+    rhythm = floor + (1.0 - floor) * min(max(periodicity, 0.0), 1.0)
+    return (max(body_lengths, 0.0) ** settings.weight_distance * rhythm ** settings.weight_periodicity
             * max(pose, 0.0) ** settings.weight_pose)
 
 
@@ -467,8 +474,9 @@ def rank_seeds(seeds: Sequence[SeedMotion], settings: MotionSettings) -> list[Se
 
 def score_formula(settings: MotionSettings) -> str:
     """The score in words, with this run's weights (motion.json's ``choice.score``)."""
-    return (f"score = distance^{settings.weight_distance:g} x periodicity^{settings.weight_periodicity:g} x "
-            f"pose^{settings.weight_pose:g}; distance: |centre-of-mass displacement| over the replay (to its early "
+    floor = settings.periodicity_floor
+    return (f"score = distance^{settings.weight_distance:g} x ({floor:g} + {1 - floor:g} periodicity)"
+            f"^{settings.weight_periodicity:g} x pose^{settings.weight_pose:g}; distance: |centre-of-mass displacement| over the replay (to its early "
             f"end, if any) in body lengths; periodicity: peak of the normalised autocorrelation of the joint angles, "
             f"root turn and root height after the transient, at periods of {settings.min_period_s:g}-"
             f"{settings.max_period_s:g} s, in [0, 1] (0: no peak or at rest); pose: exp(-k D), the fitness's pose "

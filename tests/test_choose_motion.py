@@ -154,11 +154,20 @@ def test_a_farther_periodic_seed_wins_and_the_reason_names_the_runner_up():
 
 
 def test_the_score_is_the_documented_product_and_weights_are_exponents():
-    assert choose_motion.seed_score(2.0, 0.5, 0.8, MotionSettings()) == pytest.approx(0.8)
+    assert choose_motion.seed_score(2.0, 0.5, 0.8, MotionSettings()) == pytest.approx(2.0 * 0.6 * 0.8)
     only_distance = MotionSettings(weight_periodicity=0.0, weight_pose=0.0)
     assert choose_motion.seed_score(2.0, 0.0, 0.1, only_distance) == pytest.approx(2.0)
+    plain_product = MotionSettings(periodicity_floor=0.0)
+    assert choose_motion.seed_score(2.0, 0.5, 0.8, plain_product) == pytest.approx(0.8)
     formula = choose_motion.score_formula(MotionSettings(weight_pose=2.0))
-    assert "distance^1 x periodicity^1 x pose^2" in formula and "jitter" in formula
+    assert "distance^1 x (0.2 + 0.8 periodicity)^1 x pose^2" in formula and "jitter" in formula
+
+
+def test_seeds_whose_motions_never_repeat_still_rank_by_distance_and_pose():
+    # Regression: with a plain product every aperiodic seed scored 0 and the choice ignored the pose.
+    ranked = choose_motion.rank_seeds([_seed(1, 2.0, 0.0, 0.3, "completed"), _seed(2, 1.5, 0.0, 0.9, "completed")],
+                                      MotionSettings())
+    assert [s.seed for s in ranked] == [2, 1] and ranked[0].score > 0
 
 
 def test_when_every_seed_is_an_exploit_the_best_of_them_is_used_and_said():
@@ -205,7 +214,7 @@ def test_a_real_creature_whose_motors_hold_still_comes_to_rest_and_still_gets_a_
     assert seed.loop.at_rest and seed.periodicity == 0.0 and seed.body_lengths < 0.01
     assert 30 <= seed.loop.start < seed.loop.end < 151 and seed.loop.seam_error < 1e-3
     ranked = choose_motion.rank_seeds([seed], MotionSettings())
-    assert ranked[0].score == 0.0 and "at rest" in choose_motion.choice_reason(ranked, FPS)
+    assert ranked[0].score < 0.2 * 0.01 and "at rest" in choose_motion.choice_reason(ranked, FPS)
 
 
 def test_an_fps_that_does_not_divide_the_step_rate_is_refused():

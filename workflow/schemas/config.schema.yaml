@@ -568,7 +568,7 @@ properties:
       weight_distance:
         type: number
         minimum: 0
-        description: "Exponent of the distance (body lengths) in the seed's score: distance^w_d x periodicity^w_p x pose^w_c."
+        description: "Exponent of the distance (body lengths) in the seed's score: distance^w_d x (f + (1 - f) periodicity)^w_p x pose^w_c, f = periodicity_floor."
         default: 1.0
       weight_periodicity:
         type: number
@@ -580,6 +580,12 @@ properties:
         minimum: 0
         description: Exponent of the pose consistency in the seed's score.
         default: 1.0
+      periodicity_floor:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: "The periodicity factor of a motion with no period: periodicity p counts as f + (1 - f) p in the score, so seeds whose motions never repeat still rank by distance and pose."
+        default: 0.2
   skinning:
     type: object
     additionalProperties: false
