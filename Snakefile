@@ -20,10 +20,14 @@ include: "workflow/rules/evolution.smk"
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/motion.smk"
 include: "workflow/rules/export.smk"
+include: "workflow/rules/preview.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:
     default_target: True
     input:
         final_targets,
+        study_targets,
+        study_drawing_targets,
         "results/drawings.tsv",

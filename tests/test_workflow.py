@@ -1,6 +1,8 @@
 """End-to-end: the smallest configuration run through Snakemake, bad photos beside good ones."""
 
+import csv
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -41,6 +43,14 @@ def small_run(tmp_path_factory):
     page = np.clip(235.0 + rng.normal(0, 2, (300, 400, 3)), 0, 255).astype(np.uint8)
     Image.fromarray(page).save(drawings / "blank.png")
     config["drawings"] = str(drawings)
+    # The study's questionnaire: the shipped header, two good rows about the drawings here, one bad row.
+    responses = work / "responses"
+    responses.mkdir()
+    shipped = (REPO / "study" / "responses" / "responses.csv").read_text().splitlines()
+    rows = [line for line in shipped[1:] if line.split(",")[2] in config["select"]]
+    bad = rows[0].replace(config["select"][0], "unicorn_drawing")
+    (responses / "session.csv").write_text("\n".join([shipped[0], *rows, bad]) + "\n")
+    config["study"] = {"responses": str(responses), "pipeline_drawing": config["select"][0]}
     config["select"] = []
     (work / "config.yaml").write_text(yaml.safe_dump(config))
     result = snakemake(work, "-j2", "--configfile", str(work / "config.yaml"))
@@ -90,6 +100,20 @@ def test_good_drawings_have_every_artifact(small_run):
         assert not list(folder.rglob(".*.part*")), "no temporary files are left"
 
 
+def test_every_character_has_its_preview_and_the_gallery_shows_it(small_run):
+    work, _, _ = small_run
+    results = work / "results"
+    names = sorted(p.parent.name for p in results.glob("*/skeleton.json"))
+    page = (results / "index.html").read_text(encoding="utf-8")
+    for name in names:
+        with Image.open(results / name / "preview.gif") as gif:
+            assert gif.n_frames >= 2 and gif.info["loop"] == 0
+        assert (results / name / "preview.mp4").stat().st_size > 0
+        assert f'src="{name}/preview.gif"' in page and f'href="{name}/{name}.glb"' in page
+    for bad in ["empty", "page", "blank"]:
+        assert f"<strong>{bad}</strong>" in page, "refused photos are listed with their reasons"
+
+
 def test_adding_a_photo_processes_only_that_drawing(small_run):
     work, _, config = small_run
     extra = sorted((REPO / "study" / "drawings").iterdir())
@@ -121,3 +145,74 @@ def test_character_records_are_valid_json(small_run):
     for record in (work / "results").glob("*/character.json"):
         document = json.loads(record.read_text())
         assert document["status"] in {"accepted", "refused"}
+
+
+def test_the_study_figures_tables_and_report_are_built(small_run):
+    work, result, _ = small_run
+    study = work / "results" / "study"
+    figures = ["likert.png", "emotions.png", "fitness_curves.png", "timings.png", "satisfaction_examples.png",
+               "pipeline.png"]
+    for name in figures:
+        assert Image.open(study / name).format == "PNG", name
+    with open(study / "percentages.csv", newline="") as handle:
+        percentages = list(csv.DictReader(handle))
+    assert percentages[0]["statement"].startswith("felt satisfied") and percentages[0]["total"] == "2"
+    assert "session.csv:4:" in result.stderr and "unicorn_drawing" in result.stderr, "the bad row is reported"
+    assert "session.csv:4:" in (study / "percentages.md").read_text()
+    timings = (study / "timings.csv").read_text()
+    assert "extraction + skeleton" in timings and "physics (evolution)" in timings
+    # A photo added since the run (its extraction, a checkpoint, is pending) must not hide the study's
+    # figures from the report (regression: they were all in one input function with the drawings' ones).
+    shutil.copy(REPO / "study" / "drawings" / "05_bird_pencil.jpg", work / "drawings" / "05_bird_pencil.jpg")
+    report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
+    assert report.returncode == 0, report.stderr[-3000:]
+    html = (work / "results" / "report.html").read_text(errors="replace")
+    for name in [*figures, "percentages.csv", "timings.csv"]:
+        assert name in html, f"the report lacks {name}"
+
+
+def test_the_example_figures_are_built_once_their_stages_exist(tmp_path):
+    """Figures 8 and 1 join rule all once the preview, mesh and export rules exist.
+
+    Every stage's real rules are included; a stage not merged yet (the preview) is stood in for
+    by a rule that writes a GIF of the sprite.
+    """
+    rule_files = sorted((REPO / "workflow" / "rules").glob("*.smk"))
+    defined = "\n".join(path.read_text() for path in rule_files)
+    stand_ins = []
+    if "rule render_preview:" not in defined:
+        stand_ins += [
+            "rule render_preview:",
+            "    input: sprite='results/{drawing}/sprite.png'",
+            "    output: 'results/{drawing}/preview.gif'",
+            "    run:",
+            "        import numpy, PIL.Image, study_artifacts",
+            "        study_artifacts.write_gif(Path(output[0]), numpy.asarray(PIL.Image.open(input.sprite)), 6)",
+        ]
+    (tmp_path / "stand_in_stages.smk").write_text("\n".join(stand_ins) + "\n")
+    order = ["common.smk"] + [p.name for p in rule_files if p.name not in ("common.smk", "study.smk")] + ["study.smk"]
+    (tmp_path / "Snakefile").write_text("\n".join([
+        f"configfile: '{REPO}/config/config.yaml'",
+        f"report: '{REPO}/workflow/report/workflow.rst'",
+        *[f"include: '{REPO}/workflow/rules/{name}'" for name in order],
+        "include: 'stand_in_stages.smk'",
+        # Only the study's targets: the gallery and other final targets are not the point here.
+        "rule all:",
+        "    input: study_targets, study_drawing_targets",
+    ]) + "\n")
+    config = yaml.safe_load((REPO / "config" / "ci.yaml").read_text())
+    config.update(drawings=str(REPO / "study" / "drawings"), select=["03_quadruped_marker"],
+                  study={"responses": str(REPO / "study" / "responses"), "strip_frames": 4})
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO / "scripts"), str(REPO / "tests")])}
+    command = [str(SNAKEMAKE), "--snakefile", str(tmp_path / "Snakefile"), "--directory", str(tmp_path), "-j2",
+               "--configfile", str(tmp_path / "config.yaml")]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=1200, env=env)
+    assert result.returncode == 0, result.stderr[-4000:]
+    strips = tmp_path / "results" / "study" / "satisfaction_examples.png"
+    assert Image.open(strips).format == "PNG"
+    log = (tmp_path / "logs" / "plot_satisfaction_examples" / "plot_satisfaction_examples.log").read_text()
+    assert "Very satisfied: 03_quadruped_marker" in log, "the only animated drawing is its level's example"
+    assert "Very dissatisfied: None (nobody gave this answer)" in log
+    has_mesh_and_export = "rule triangulate_drawing:" in defined and "rule export_character:" in defined
+    assert (tmp_path / "results" / "study" / "pipeline.png").exists() == has_mesh_and_export
