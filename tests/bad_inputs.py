@@ -219,3 +219,32 @@ def name_variant(filename: str):
 
     maker.__name__ = f"name {filename!r}"
     return maker
+
+
+# --------------------------------------------------------------------------------------
+# Questionnaire exports (the study's CSVs): file name -> text
+# --------------------------------------------------------------------------------------
+
+QUESTIONNAIRE_HEADER = [
+    "Timestamp", "Participant", "Drawing", "How satisfied are you with how your drawing moves?",
+    "Seeing my drawing move makes me want to draw and animate more characters.",
+    "Seeing my drawing move gives me new ideas for drawings.",
+    "I like my character better moving than as a still drawing.",
+    "Which emotions did you feel when you saw your drawing move? (up to three)", "Comments (optional)",
+]
+
+
+def questionnaire_row(drawing: str, satisfaction: str = "Very satisfied") -> str:
+    return f'2019/11/12 9:57:33 AM GMT+1,P02,{drawing},{satisfaction},Strongly agree,Agree,Agree,"joy, fun",'
+
+
+def questionnaires(good_drawing: str) -> dict[str, str]:
+    """One good export and three bad ones: a missing column, an unknown Likert label, a drawing not in the folder."""
+    header = ",".join(QUESTIONNAIRE_HEADER)
+    short = ",".join(c for c in QUESTIONNAIRE_HEADER if not c.startswith("Seeing my drawing move gives"))
+    return {
+        "good.csv": f"{header}\n{questionnaire_row(good_drawing)}\n",
+        "missing_column.csv": f'{short}\n2019/11/12 9:57:33 AM GMT+1,P02,{good_drawing},Satisfied,Agree,Agree,"joy",\n',
+        "unknown_label.csv": f"{header}\n{questionnaire_row(good_drawing, 'Kinda satisfied')}\n",
+        "ghost_drawing.csv": f"{header}\n{questionnaire_row('99_not_a_drawing', 'Satisfied')}\n",
+    }

@@ -70,7 +70,11 @@ def bad_run(tmp_path_factory):
     outside.mkdir()
     shutil.copy(next(bad.CORPUS.glob(f"{bad.SECOND_GOOD}.*")), outside / "family_photo.jpg")
     (drawings / "linked.jpg").symlink_to(outside / "family_photo.jpg")
-    config = write_config(clone, drawings)
+    responses = clone / "questionnaires"
+    responses.mkdir()
+    for filename, text in bad.questionnaires(bad.GOOD).items():
+        (responses / filename).write_text(text, encoding="utf-8")
+    config = write_config(clone, drawings, study={"responses": str(responses)})
     result = snakemake(clone, "-j2", "--configfile", config.name)
     assert result.returncode == 0, result.stderr[-5000:]
     table = list(csv.DictReader((clone / "results" / "drawings.tsv").open(encoding="utf-8"), delimiter="\t"))
@@ -236,3 +240,16 @@ def test_two_files_with_one_name_stop_the_run_naming_both(bad_run, tmp_path):
     result = snakemake(clone, "-n", "--configfile", path.name)
     output = result.stdout + result.stderr
     assert result.returncode != 0 and "My Drawing.png" in output and "my_drawing.jpg" in output
+
+
+@pytest.mark.parametrize("filename, line, words", [
+    ("missing_column.csv", 1, "missing column 'Seeing my drawing move gives me new ideas for drawings.'"),
+    ("unknown_label.csv", 2, "unknown answer 'Kinda satisfied'"),
+    ("ghost_drawing.csv", 2, "drawing '99_not_a_drawing' is not in the drawings folder"),
+])
+def test_bad_questionnaire_rows_are_reported_with_file_and_line(bad_run, filename, line, words):
+    document = artifacts.read_json(bad_run["clone"] / "results" / "study" / "responses.json")
+    problems = [p for p in document["problems"] if p["file"].endswith(filename)]
+    assert len(problems) == 1 and problems[0]["line"] == line and words in problems[0]["reason"], problems
+    assert not any(r["file"].endswith(filename) for r in document["responses"]), "the bad row is left out"
+    assert [r["drawing"] for r in document["responses"]] == [bad.GOOD], "the good export's row is kept"
