@@ -111,9 +111,15 @@ def artifacts(clone: Path) -> dict[str, bytes]:
     return {str(p.relative_to(results)): p.read_bytes() for p in sorted(results.rglob("*")) if p.is_file()}
 
 
+MEASUREMENTS = ("study/timings.csv", "study/timings.md", "study/timings.png")
+"""Files under results/ that report measured time (the study's timing table, built from Snakemake's
+benchmark files): they must exist, but their bytes differ from run to run by nature."""
+
+
 def differences(a: dict[str, bytes], b: dict[str, bytes]) -> list[str]:
-    """The relative paths that are missing on one side or differ in bytes."""
-    return sorted(name for name in set(a) | set(b) if a.get(name) != b.get(name))
+    """The relative paths that are missing on one side or differ in bytes (measurements: only missing)."""
+    return sorted(name for name in set(a) | set(b)
+                  if (name in a) != (name in b) or (name not in MEASUREMENTS and a[name] != b[name]))
 
 
 def nothing_left_to_do(clone: Path, *args: str) -> subprocess.CompletedProcess:
