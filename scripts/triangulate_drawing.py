@@ -8,7 +8,8 @@ refined by edge flips, splits and smoothing. Here:
    longer side is ``working_size`` px (area averaging, so the reduced mask
    holds coverage fractions and the outline keeps sub-pixel precision; a
    4032 x 3024 mask costs a few milliseconds), padded, blurred by
-   ``OUTLINE_BLUR`` working px (a binary mask's pixel staircase becomes a
+   ``OUTLINE_BLUR`` working px (``BINARY_OUTLINE_BLUR`` when the mask is used
+   at its own size, still binary; a binary mask's pixel staircase becomes a
    smooth edge, so the outline needs no corner at every step), and
    ``skimage.measure.find_contours`` traces it at coverage 0.5. Rings are
    sorted into outlines and holes by nesting; rings enclosing less than
@@ -48,7 +49,10 @@ refined by edge flips, splits and smoothing. Here:
    the triangles still under 20 degrees (each followed by flips): a sliver
    between a short outline edge and the limb's far side gets a vertex in
    the middle of the limb, which the remeshing, splitting only edges longer
-   than 4/3 of its target, never adds. When the mesh has more than
+   than 4/3 of its target, never adds; (e) Laplacian smoothing of the
+   interior vertices (moves that would flip a triangle undone) with flips,
+   which evens out the slivers the bisection's midpoints make inside. When
+   the mesh has more than
    ``max_vertices`` (or fewer than ``min_vertices``) vertices, the lengths
    are scaled and the mesh made again.
 6. **Texture coordinates** map the pixel frame to ``sprite.png`` with
@@ -86,9 +90,13 @@ log = logging.getLogger("triangulate_drawing")
 
 # The reduced mask is padded by this many working pixels and blurred by this sigma (working
 # pixels) before tracing: a binary mask's pixel staircase becomes a smooth edge, which the
-# outline then follows without a corner at every step.
+# outline then follows without a corner at every step. A mask used at its own size (a character
+# at most working_size tall) is still binary, its staircase a full pixel deep, and gets the
+# stronger blur: at 0.6 px the ripple left along a slanted edge (0.3 px every few pixels) stays
+# in an outline simplified to under half a pixel, and each ripple makes a flat outline triangle.
 PAD = 4
 OUTLINE_BLUR = 0.6
+BINARY_OUTLINE_BLUR = 0.7
 # Douglas-Peucker's tolerance is at most this fraction of the drawing's local width ...
 WIDTH_TOLERANCE = 0.05
 # ... and never below this many working pixels (the traced outline's own resolution).
@@ -106,6 +114,8 @@ MERGE_TOLERANCE = 2.0
 REMESH_STEP = 2
 # Rounds of longest-edge bisection of the triangles still under 20 degrees.
 BISECTION_ROUNDS = 3
+# Rounds of Laplacian smoothing of the interior vertices after the bisection.
+SMOOTHING_ROUNDS = 3
 # Triangles with less area than this (square pixels) count as degenerate.
 DEGENERATE_AREA_PX2 = 1e-6
 # Quality threshold of the issue: a triangle is good when no angle is below this (degrees).
@@ -271,7 +281,8 @@ def trace_outline(mask: np.ndarray, settings: MeshSettings) -> Outline:
         crop = cv2.resize(crop, (width, height), interpolation=cv2.INTER_AREA)
     sx, sy = (x1 - x0) / width, (y1 - y0) / height
     # The padding keeps every contour closed after the blur.
-    coverage = cv2.GaussianBlur(np.pad(crop.astype(np.float32) / 255.0, PAD), (0, 0), OUTLINE_BLUR)
+    blur = BINARY_OUTLINE_BLUR if factor == 1.0 else OUTLINE_BLUR
+    coverage = cv2.GaussianBlur(np.pad(crop.astype(np.float32) / 255.0, PAD), (0, 0), blur)
     inside = (coverage > 0.5).astype(np.uint8)
     distance = cv2.distanceTransform(inside, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * float(0.5 * (sx + sy))
     rings = []
@@ -335,7 +346,8 @@ def outline_tolerance(outline: Outline, ring: np.ndarray, tolerance_px: float, w
     ``tolerance_px``, at most ``width_fraction`` of the local width where the
     drawing is thin (IoU counts every stray pixel along both sides of a thin
     limb, so its outline must stay closer), and never below half a working
-    pixel, the traced outline's own resolution (a pixel staircase).
+    pixel, the traced outline's own resolution (a pixel staircase), unless
+    ``tolerance_px`` itself is smaller (a character under 250 px tall).
     """
     floor_px = min(tolerance_px, STAIR_TOLERANCE * float(np.mean(outline.scale)))
     width = local_width(outline, ring, ring, np.arange(len(ring)), max(tolerance_px / width_fraction, 1.0))
@@ -632,6 +644,39 @@ def split_bad_triangles(vertices: np.ndarray, triangles: np.ndarray, rounds: int
     return vertices, triangles
 
 
+def smooth_interior(vertices: np.ndarray, triangles: np.ndarray, rounds: int) -> tuple[np.ndarray, np.ndarray]:
+    """Laplacian smoothing of the interior vertices, each round followed by Delaunay flips; the outline stays.
+
+    Bisection leaves its new vertices where the longest edge had its midpoint,
+    which inside the drawing often makes new slivers around them; moving each
+    interior vertex to the mean of its neighbours (a move that would flip or
+    flatten a triangle is undone) and flipping again evens them out.
+    Returns vertices (V, 2) and triangles (T, 3).
+    """
+    vertices = vertices.copy()
+    inner = np.ones(len(vertices), dtype=bool)
+    inner[boundary_edges(triangles).ravel()] = False
+    for _ in range(rounds):
+        edges = np.unique(np.sort(np.vstack([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1),
+                          axis=0)
+        total = np.zeros_like(vertices)
+        count = np.zeros(len(vertices))
+        for a, b in ((0, 1), (1, 0)):
+            np.add.at(total, edges[:, a], vertices[edges[:, b]])
+            np.add.at(count, edges[:, a], 1.0)
+        moved = vertices.copy()
+        moved[inner] = total[inner] / np.maximum(count[inner], 1.0)[:, None]
+        for _ in range(20):
+            broken = triangle_areas(moved, triangles) <= DEGENERATE_AREA_PX2
+            if not broken.any():
+                break
+            back = np.unique(triangles[broken])
+            moved[back] = vertices[back]
+        vertices = moved
+        triangles = delaunay_flips(vertices, triangles)
+    return vertices, triangles
+
+
 def compact(vertices: np.ndarray, triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Drop vertices no triangle uses, renumbering the triangles."""
     used = np.unique(triangles)
@@ -703,7 +748,8 @@ def refine(vertices, triangles, target_px, tolerance_px, settings: MeshSettings)
     else:
         log.warning("the isotropic remeshing flipped a triangle at once; the Delaunay triangulation is kept")
     vertices, triangles = split_bad_triangles(vertices, triangles, BISECTION_ROUNDS)
-    kept.append("bisection of bad triangles")
+    vertices, triangles = smooth_interior(vertices, triangles, SMOOTHING_ROUNDS)
+    kept += ["bisection of bad triangles", "interior smoothing"]
     return vertices, triangles, kept
 
 

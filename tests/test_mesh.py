@@ -7,7 +7,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import triangulate_drawing as td
@@ -107,6 +107,9 @@ def test_a_disc_is_covered_by_good_triangles(radius, dx, dy):
 
 @PROPERTY
 @given(outer=st.floats(60, 150), hole=st.floats(0.2, 0.8))
+# A thin ring 292 px across: 95.4 % good before the interior smoothing (the bisection's midpoints made
+# slivers inside the ring).
+@example(outer=146.15649305281835, hole=0.7724908021199857)
 def test_a_ring_keeps_its_hole(outer, hole):
     mask = ring(320, (160, 160), outer, outer * hole)
     mesh = td.triangulate(mask, SETTINGS)
@@ -120,16 +123,48 @@ def test_a_ring_keeps_its_hole(outer, hole):
 
 @PROPERTY
 @given(points=st.integers(3, 9), outer=st.floats(80, 150), inner=st.floats(0.3, 0.7), turn=st.floats(0, 1))
+# Found by hypothesis: the sharpest, smallest star (160 px tall, 2 px wide 8 px from a tip). At turn 0.5
+# the mask's own rasterisation leaves out the pixel under the ideal star's tip point (the old check looked
+# there); at turn 0 only 94.96 % of the triangles were good: the 0.6 px blur left the binary mask's
+# staircase ripple along slanted edges, the outline (simplified to 0.32 px here) kept it, and each ripple
+# made a flat outline triangle. The third (found by a wider search) had degenerate triangles.
+@example(points=9, outer=80.0, inner=0.3046875, turn=0.5)
+@example(points=9, outer=80.0, inner=0.3046875, turn=0.0)
+@example(points=9, outer=84.39025457995378, inner=0.6301951253574223, turn=0.1645072664741013)
 def test_a_star_keeps_its_points(points, outer, inner, turn):
     mask = star(320, points, outer, outer * inner, turn)
     mesh = td.triangulate(mask, SETTINGS)
     check_targets(mask, mesh)
     covered = td.rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
-    # Each point's tip region (pixels within 8 % of the tip) is still covered.
+    # Each point's tip region (10 % of the radius from the tip) is still covered: the mask's pixel
+    # nearest the point on the tip's axis (the mask itself has it there, within 1.5 px) is in the mesh.
+    rows, cols = np.nonzero(mask)
     for k in range(points):
         angle = turn + 2 * k * np.pi / points
         tip = np.array([160 + 0.9 * outer * np.cos(angle), 160 + 0.9 * outer * np.sin(angle)])
-        assert covered[int(tip[1]), int(tip[0])]
+        distance = np.hypot(cols + 0.5 - tip[0], rows + 0.5 - tip[1])
+        nearest = int(np.argmin(distance))
+        assert distance[nearest] <= 1.5, f"the mask has no pixel at point {k}'s tip {tip}"
+        assert covered[rows[nearest], cols[nearest]], f"point {k}'s tip at {tip} is not covered"
+
+
+def test_interior_smoothing_keeps_the_outline_and_removes_slivers():
+    """Bisection midpoints make slivers inside; smoothing the interior vertices evens them, the outline stays."""
+    rng = np.random.default_rng(7)
+    x, y = np.meshgrid(np.arange(12.0), np.arange(12.0))
+    points = np.column_stack([x.ravel(), y.ravel()]) * 10.0
+    inner = (x.ravel() > 0) & (x.ravel() < 11) & (y.ravel() > 0) & (y.ravel() < 11)
+    points[inner] += rng.uniform(-4.0, 4.0, (int(inner.sum()), 2))
+    quads = [(r * 12 + c, r * 12 + c + 1, (r + 1) * 12 + c + 1, (r + 1) * 12 + c) for r in range(11) for c in range(11)]
+    triangles = np.array([t for a, b, c, d in quads for t in ([a, b, c], [a, c, d])])
+    triangles[td.triangle_areas(points, triangles) < 0] = triangles[td.triangle_areas(points, triangles) < 0][:, ::-1]
+    before = td.triangle_min_angles(points, triangles)
+    smoothed, after_triangles = td.smooth_interior(points, triangles, 3)
+    after = td.triangle_min_angles(smoothed, after_triangles)
+    assert np.array_equal(smoothed[~inner], points[~inner])
+    assert np.all(td.triangle_areas(smoothed, after_triangles) > 0)
+    assert np.isclose(td.triangle_areas(smoothed, after_triangles).sum(), td.triangle_areas(points, triangles).sum())
+    assert np.mean(after < 20) < np.mean(before < 20) and after.min() > before.min()
 
 
 @PROPERTY
