@@ -197,11 +197,13 @@ motion:
   min_motion_rad: 0.01
   # A motion that is not periodic loops over its best-matching 2 to 4 s.
   aperiodic_loop_s: 2.0
-  # The seed with the highest distance^1 x periodicity^1 x pose^1 wins (a seed
-  # ended by the speed, height or jitter rule ranks last).
+  # The seed with the highest distance^1 x (0.2 + 0.8 periodicity)^1 x pose^1
+  # wins (a seed ended by the speed, height or jitter rule ranks last); a motion
+  # that never repeats keeps 0.2 of the periodicity factor, so it still ranks.
   weight_distance: 1.0
   weight_periodicity: 1.0
   weight_pose: 1.0
+  periodicity_floor: 0.2
 
 skinning:
   # Each vertex follows at most four bones, weighted by a Gaussian of its walking
@@ -216,3 +218,32 @@ export:
   alpha_mode: MASK
   alpha_cutoff: 0.5
   unlit: true
+
+preview:
+  # Frames of 480 x 360 pixels (even sides, for H.264) at 25 frames per second
+  # (a GIF's delays are whole centiseconds), drawn at twice the size and
+  # averaged down (anti-aliasing).
+  width_px: 480
+  height_px: 360
+  fps: 25
+  supersample: 2
+  # Three loops of the walk in a row, so the distance covered shows, but never
+  # more than 12 s (at least one loop).
+  loops: 3
+  max_seconds: 12.0
+  # Border around everything the character reaches (fraction of its extent).
+  margin_fraction: 0.08
+  # A light paper page and a pencil-grey ground line with hatch marks.
+  background: "#f6f1e7"
+  ground_colour: "#6b6258"
+  # H.264 quality of the MP4 (lower: better and larger).
+  mp4_crf: 20
+
+study:
+  # Folder of the questionnaire's Google Forms exports (*.csv); the shipped
+  # set is reconstructed from the paper's figures (study/responses/README.md).
+  responses: study/responses
+  # The drawing shown stage by stage in the pipeline figure (Figure 1).
+  pipeline_drawing: 03_quadruped_marker
+  # Frames per film strip (Figures 1 and 8).
+  strip_frames: 6

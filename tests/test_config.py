@@ -10,9 +10,10 @@ import yaml
 import choose_motion
 import export_character
 import extract_drawing
+import render_preview
 import skeletonize_drawing
 import triangulate_drawing
-from doodlewalk import creature, skinning
+from doodlewalk import creature, questionnaire, skinning
 
 REPO = Path(__file__).resolve().parents[1]
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -38,6 +39,8 @@ def dataclass_defaults(cls):
         ("motion", dataclass_defaults(choose_motion.MotionSettings)),
         ("skinning", dataclass_defaults(skinning.SkinningSettings)),
         ("export", dataclass_defaults(export_character.ExportSettings)),
+        ("preview", dataclass_defaults(render_preview.PreviewSettings)),
+        ("study", questionnaire.DEFAULT_STUDY),
     ],
 )
 def test_schema_defaults_are_the_code_defaults(section, code_defaults):
@@ -45,7 +48,7 @@ def test_schema_defaults_are_the_code_defaults(section, code_defaults):
 
 
 @pytest.mark.parametrize("section", ["extraction", "skeleton", "mesh", "physics", "evolution", "motion", "skinning",
-                                     "export"])
+                                     "export", "preview", "study"])
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
 

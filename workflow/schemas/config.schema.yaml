@@ -568,7 +568,7 @@ properties:
       weight_distance:
         type: number
         minimum: 0
-        description: "Exponent of the distance (body lengths) in the seed's score: distance^w_d x periodicity^w_p x pose^w_c."
+        description: "Exponent of the distance (body lengths) in the seed's score: distance^w_d x (f + (1 - f) periodicity)^w_p x pose^w_c, f = periodicity_floor."
         default: 1.0
       weight_periodicity:
         type: number
@@ -580,6 +580,12 @@ properties:
         minimum: 0
         description: Exponent of the pose consistency in the seed's score.
         default: 1.0
+      periodicity_floor:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: "The periodicity factor of a motion with no period: periodicity p counts as f + (1 - f) p in the score, so seeds whose motions never repeat still rank by distance and pose."
+        default: 0.2
   skinning:
     type: object
     additionalProperties: false
@@ -623,3 +629,92 @@ properties:
         type: boolean
         description: Mark the material KHR_materials_unlit, so the drawing keeps its colours under any light (viewers without the extension fall back to a rough, non-metallic material).
         default: true
+  preview:
+    type: object
+    additionalProperties: false
+    description: The preview GIF and MP4 rendered from each character's GLB (scripts/render_preview.py).
+    default: {}
+    properties:
+      width_px:
+        type: integer
+        minimum: 64
+        maximum: 3840
+        multipleOf: 2
+        description: Width of the preview's frames, in pixels (even, as H.264's yuv420p needs).
+        default: 480
+      height_px:
+        type: integer
+        minimum: 64
+        maximum: 2160
+        multipleOf: 2
+        description: Height of the preview's frames, in pixels (even).
+        default: 360
+      fps:
+        type: integer
+        enum: [10, 20, 25, 50]
+        description: Frames per second of the GIF and the MP4 (a divisor of 100, since a GIF's frame delays are whole centiseconds).
+        default: 25
+      loops:
+        type: integer
+        minimum: 1
+        description: Loops of the walk played in a row, so the distance covered shows (fewer when they would last longer than max_seconds).
+        default: 3
+      max_seconds:
+        type: number
+        exclusiveMinimum: 0
+        description: Longest preview, in seconds; at least one whole loop is always played.
+        default: 12.0
+      supersample:
+        type: integer
+        minimum: 1
+        maximum: 4
+        description: The frames are drawn at this many times their size and averaged down (anti-aliasing); 1 turns it off.
+        default: 2
+      margin_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Empty border around everything the character reaches during the preview, as a fraction of its larger extent.
+        default: 0.08
+      background:
+        type: string
+        pattern: "^#[0-9a-fA-F]{6}$"
+        description: Colour of the page behind the character, as `#rrggbb`.
+        default: "#f6f1e7"
+      ground_colour:
+        type: string
+        pattern: "^#[0-9a-fA-F]{6}$"
+        description: Colour of the ground line (world y = 0) and its scrolling hatch marks, as `#rrggbb`.
+        default: "#6b6258"
+      mp4_crf:
+        type: integer
+        minimum: 0
+        maximum: 51
+        description: H.264 constant rate factor of the MP4 (lower is better and larger; 18 to 23 look clean).
+        default: 20
+  study:
+    type: object
+    additionalProperties: false
+    description: The study's tables and figures in results/study/ (workflow/rules/study.smk).
+    default: {}
+    properties:
+      responses:
+        type: string
+        description: >
+          Folder of questionnaire exports: every .csv file directly in it is a Google Forms
+          export, one response per row (see study/responses/README.md); relative paths are
+          relative to the working directory. No .csv file: no questionnaire figures.
+        default: study/responses
+      pipeline_drawing:
+        type: string
+        pattern: "^[a-z0-9][a-z0-9_-]*$"
+        description: >
+          The drawing shown stage by stage in the pipeline figure (Figure 1), by its {drawing}
+          name; when it is not an accepted drawing of this run, the first accepted one is shown.
+        default: 03_quadruped_marker
+      strip_frames:
+        type: integer
+        minimum: 2
+        maximum: 16
+        description: Frames taken from a preview.gif for a film strip (Figures 1 and 8), evenly spread over the loop.
+        default: 6
