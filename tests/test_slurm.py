@@ -163,12 +163,16 @@ def slurm_run(cluster, tmp_path_factory):
     return work, result
 
 
-def test_slurm_run_succeeds_through_sbatch(slurm_run):
+def test_slurm_run_succeeds_through_sbatch(slurm_run, local_run):
     work, result = slurm_run
     assert "SLURM run ID" in result.stderr
     logs = sorted((work / ".snakemake" / "slurm_logs").rglob("*.log"))
     rules_run = {path.relative_to(work / ".snakemake" / "slurm_logs").parts[0] for path in logs}
-    expected = {f"rule_{name}" for name in rule_blocks()}
+    # Every rule the same configuration runs locally (each writes its log under logs/<rule>/;
+    # the questionnaire's rules run only when the configuration has responses).
+    ran_locally = {path.name for path in (local_run / "logs").iterdir() if path.is_dir()}
+    assert ran_locally <= set(rule_blocks()) and len(ran_locally) >= 10, ran_locally
+    expected = {f"rule_{name}" for name in ran_locally}
     assert rules_run == expected, "every rule ran as a SLURM job"
     jobs = re.findall(r"^Job \d+ has been submitted with SLURM jobid (\d+)", result.stderr, re.MULTILINE)
     assert len(jobs) == len(logs), (len(jobs), len(logs))
@@ -188,9 +192,17 @@ def same_but_timing(first: Path, second: Path) -> bool:
         return all(a.read(name) == b.read(name) for name in names if name not in TIMING_MEMBERS)
 
 
+# The study's timing table and figure report how long each job took: measured, so never the
+# same twice. They are the only results that may differ (README, "What doodlewalk guarantees").
+MEASURED_TIMINGS = {"study/timings.csv", "study/timings.md", "study/timings.png"}
+
+
 def test_slurm_artifacts_equal_the_local_run(slurm_run, local_run):
     slurm_work, _ = slurm_run
     local, on_cluster = artifacts(local_run), artifacts(slurm_work)
+    assert MEASURED_TIMINGS <= set(local)
+    for name in MEASURED_TIMINGS:
+        del local[name], on_cluster[name]
     assert any(name.endswith("genome.npz") for name in local)
     assert sorted(on_cluster) == sorted(local)
     differing = [
