@@ -24,7 +24,9 @@ Three ways, in one run, and prints the ratios:
 Targets on a 2-core machine: (1) <= 30 s, (2)/(1) >= 2.2, (1)/(3) <= 1.35. Not a test:
 run ``python tests/benchmarks/bench_evolution.py [--skeleton results/x/skeleton.json]``.
 ``--plain-generations`` times fewer generations of the plain loop and scales up by
-creature-steps (it is slow). Check the machine is quiet first (``uptime``).
+creature-steps (it is slow). Check the machine is quiet first (``uptime``); the evolution and
+the floor are each timed ``--repeats`` times (default 3), alternating, and the fastest of each
+is compared, so a burst of load from another program does not decide the ratio.
 """
 
 from __future__ import annotations
@@ -98,6 +100,8 @@ def main(argv):
     parser.add_argument("--plain-generations", type=int, default=None,
                         help="generations of the plain loop to time (scaled up to the evolution's creature-steps)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--repeats", type=int, default=3,
+                        help="time the evolution and the floor this many times each, alternating; report the fastest")
     parser.add_argument("--optimizer", default=creature.DEFAULT_EVOLUTION["optimizer"])
     parser.add_argument("--pool-fraction", type=float, default=None,
                         help="each process's batch as a fraction of its share (default: the stage's)")
@@ -123,13 +127,13 @@ def main(argv):
     ec.PopulationEvaluator.__call__ = keeping_call
     started = time.perf_counter()
     genome = ec.evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
-    t_evolution = time.perf_counter() - started
+    evolution_times = [time.perf_counter() - started]
     ec.PopulationEvaluator.__call__ = original
     steps = np.concatenate(steps_per_generation)
     full = args.generations * args.population * round(args.seconds * settings["physics"]["steps_per_second"])
-    print(f"doodlewalk evolution: {t_evolution:.2f} s; best {genome['best_fitness'].max():.3f} m; "
+    print(f"doodlewalk evolution: {evolution_times[0]:.2f} s; best {genome['best_fitness'].max():.3f} m; "
           f"{steps.sum()} creature-steps of {full} ({steps.sum() / full:.0%}: the rest ended early); "
-          f"{t_evolution / steps.sum() * 1e6 * args.threads:.2f} us per creature-step per core", flush=True)
+          f"{evolution_times[0] / steps.sum() * 1e6 * args.threads:.2f} us per creature-step per core", flush=True)
 
     # 3. the floor (before the plain loop, so both timed parts run close together).
     shares: list[list] = [[] for _ in range(args.threads)]
@@ -140,13 +144,22 @@ def main(argv):
                 assert np.array_equal(recorded, steps_per_generation[g][members]), "not deterministic"
                 shares[p].append((recorded, log))
     _FLOOR.update(plan=plan, physics=settings["physics"], shares=shares)
-    started = time.perf_counter()
-    with multiprocessing.get_context("fork").Pool(args.threads) as pool:
-        per_process = pool.map(floor_process, range(args.threads))
-    t_floor = time.perf_counter() - started
+    floor_times = []
+    for repeat in range(args.repeats):
+        if repeat:  # evolution and floor alternate, so a burst of outside load hits both alike
+            started = time.perf_counter()
+            again = ec.evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
+            evolution_times.append(time.perf_counter() - started)
+            assert np.array_equal(again["weights"], genome["weights"]), "not deterministic"
+        started = time.perf_counter()
+        with multiprocessing.get_context("fork").Pool(args.threads) as pool:
+            per_process = pool.map(floor_process, range(args.threads))
+        floor_times.append(time.perf_counter() - started)
+        print(f"run {repeat + 1}: evolution {evolution_times[-1]:.2f} s, floor (build worlds + motor writes + Step, "
+              f"same creature-steps) {floor_times[-1]:.2f} s (processes {', '.join(f'{t:.2f}' for t in per_process)} s)"
+              f"; ratio {evolution_times[-1] / floor_times[-1]:.2f}", flush=True)
     _FLOOR.clear()
-    print(f"floor (build worlds + motor writes + Step, same creature-steps): {t_floor:.2f} s "
-          f"(processes {', '.join(f'{t:.2f}' for t in per_process)} s)", flush=True)
+    t_evolution, t_floor = min(evolution_times), min(floor_times)
 
     # 2. plain loop: one world at a time, one core.
     plain_generations = args.plain_generations or args.generations
@@ -164,9 +177,9 @@ def main(argv):
     print(f"plain loop: {t_plain:.2f} s" + (f" (scaled from {plain_generations} generations by creature-steps)"
                                              if plain_generations != args.generations else ""))
 
-    print(f"evolution {t_evolution:.2f} s (target <= 30 s, paper 64 s)")
+    print(f"evolution {t_evolution:.2f} s (fastest of {args.repeats}; target <= 30 s, paper 64 s)")
     print(f"plain / evolution = {t_plain / t_evolution:.2f} (target >= 2.2)")
-    print(f"evolution / floor = {t_evolution / t_floor:.2f} (target <= 1.35)")
+    print(f"evolution / floor = {t_evolution / t_floor:.2f} (fastest of each; target <= 1.35)")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 
