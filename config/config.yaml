@@ -169,7 +169,10 @@ evolution:
   pose_weight: 0.5
   # Early ends: the body flips; a joint reverses too often (the paper's guard
   # against exploiting the physics engine); implausible speed or height.
-  flip_limit_rad: 1.5707963267948966
+  # A flip is a root turn over 0.8 rad (46 degrees): tipped over. At 90 degrees
+  # a figure lying on its side propped on an arm (~1.55 rad) never counted, and
+  # people and stick figures evolved to fall over and crawl.
+  flip_limit_rad: 0.8
   max_direction_changes_per_s: 10.0
   direction_hysteresis_rad: 0.05
   max_speed_m_s: 10.0

@@ -155,7 +155,7 @@ DEFAULT_EVOLUTION: dict[str, Any] = {
     "control_every": 1,
     "clock_hz": 0.0,
     "pose_weight": 0.5,
-    "flip_limit_rad": 1.5707963267948966,
+    "flip_limit_rad": 0.8,
     "max_direction_changes_per_s": 10.0,
     "direction_hysteresis_rad": 0.05,
     "max_speed_m_s": 10.0,

@@ -456,8 +456,8 @@ properties:
       flip_limit_rad:
         type: number
         exclusiveMinimum: 0
-        description: A root turn beyond this (radians) ends the run as a flip.
-        default: 1.5707963267948966
+        description: "A root turn beyond this (radians) from the drawn pose ends the run as a flip: the body has tipped over. 0.8 rad (46 degrees); at 90 degrees a figure lying on its side, propped on an arm (about 1.55 rad), never counted as flipped."
+        default: 0.8
       max_direction_changes_per_s:
         type: number
         exclusiveMinimum: 0
