@@ -79,6 +79,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import evolve_controller  # noqa: E402
 from doodlewalk import artifacts, creature  # noqa: E402
+from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("choose_motion")
 
@@ -622,15 +623,10 @@ def main(argv: Sequence[str]) -> int:
     parser.add_argument("genomes", nargs="+", help="results/{drawing}/seed{seed}/genome.npz, one per seed")
     parser.add_argument("--out", required=True, help="the motion.json to write")
     parser.add_argument("--log", help="log file (default: stderr)")
-    defaults = MotionSettings()
-    for field in dataclasses.fields(MotionSettings):
-        default = getattr(defaults, field.name)
-        kind = float if field.name == "seconds" else type(default)
-        parser.add_argument("--" + field.name.replace("_", "-"), type=kind, default=default,
-                            help=f"default {default}")
+    add_settings_options(parser, MotionSettings)
     args = parser.parse_args(argv)
     logging.basicConfig(filename=args.log, level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    settings = MotionSettings(**{f.name: getattr(args, f.name) for f in dataclasses.fields(MotionSettings)})
+    settings = settings_from_options(args, MotionSettings)
     document = choose_file(args.skeleton, args.genomes, args.out, settings)
     print(document["choice"]["reason"])
     return 0

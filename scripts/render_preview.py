@@ -49,6 +49,7 @@ if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from doodlewalk.artifacts import ArtifactError, atomic_path, write_bytes  # noqa: E402
+from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("render_preview")
 
@@ -979,14 +980,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument("glb")
     parser.add_argument("gif")
     parser.add_argument("mp4")
-    defaults = PreviewSettings()
-    for field in dataclasses.fields(PreviewSettings):
-        value = getattr(defaults, field.name)
-        parser.add_argument("--" + field.name.replace("_", "-"), type=type(value), default=value,
-                            help=f"default {value}")
+    add_settings_options(parser, PreviewSettings)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    settings = PreviewSettings(**{f.name: getattr(args, f.name) for f in dataclasses.fields(PreviewSettings)})
+    settings = settings_from_options(args, PreviewSettings)
     render_preview(args.glb, args.gif, args.mp4, settings)
     return 0
 

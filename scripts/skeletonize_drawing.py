@@ -94,6 +94,7 @@ from doodlewalk.artifacts import (  # noqa: E402
     write_png,
     write_skeleton,
 )
+from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("skeletonize_drawing")
 
@@ -1622,13 +1623,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--out-overlay", required=True)
     parser.add_argument("--drawing", required=True, help="the drawing's name")
     parser.add_argument("--log", help="log file (default: standard error)")
-    defaults = SkeletonSettings()
-    for field in dataclasses.fields(SkeletonSettings):
-        parser.add_argument("--" + field.name.replace("_", "-"), type=type(getattr(defaults, field.name)),
-                            default=getattr(defaults, field.name), help=f"default {getattr(defaults, field.name)}")
+    add_settings_options(parser, SkeletonSettings)
     args = parser.parse_args(argv)
     logging.basicConfig(filename=args.log, level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    settings = SkeletonSettings(**{f.name: getattr(args, f.name) for f in dataclasses.fields(SkeletonSettings)})
+    settings = settings_from_options(args, SkeletonSettings)
     process(args.mask, args.sprite, args.extraction, args.out_skeleton, args.out_overlay, args.drawing, settings)
     return 0
 

@@ -85,6 +85,7 @@ if __package__ in (None, ""):
 
 from doodlewalk.artifacts import ArtifactError, read_json, read_mask, write_png  # noqa: E402
 from doodlewalk.mesh_format import write_mesh  # noqa: E402
+from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("triangulate_drawing")
 
@@ -967,14 +968,10 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--out-mesh", required=True)
     parser.add_argument("--out-picture", required=True)
     parser.add_argument("--drawing", required=True, help="the drawing's name")
-    defaults = MeshSettings()
-    for field in dataclasses.fields(MeshSettings):
-        value = getattr(defaults, field.name)
-        parser.add_argument("--" + field.name.replace("_", "-"), type=type(value), default=value,
-                            help=f"default {value}")
+    add_settings_options(parser, MeshSettings)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    settings = MeshSettings(**{f.name: getattr(args, f.name) for f in dataclasses.fields(MeshSettings)})
+    settings = settings_from_options(args, MeshSettings)
     try:
         process(args.mask, args.character, args.sprite, args.out_mesh, args.out_picture, args.drawing, settings)
     except ValueError as error:

@@ -1,0 +1,30 @@
+"""A stage's settings as command-line options: every field, its type and default, None as a number."""
+
+import argparse
+import dataclasses
+
+from doodlewalk.settings_options import add_settings_options, settings_from_options
+
+
+@dataclasses.dataclass
+class Example:
+    min_area: float = 0.5
+    rounds: int = 3
+    mode: str = "fast"
+    seconds: float | None = None
+
+
+def parse(argv):
+    parser = argparse.ArgumentParser()
+    add_settings_options(parser, Example)
+    return settings_from_options(parser.parse_args(argv), Example)
+
+
+def test_no_options_give_the_defaults():
+    assert parse([]) == Example()
+
+
+def test_options_are_typed_by_their_defaults_and_none_takes_a_number():
+    assert parse(["--min-area", "2", "--rounds", "7", "--mode", "slow", "--seconds", "4.5"]) == \
+        Example(min_area=2.0, rounds=7, mode="slow", seconds=4.5)
+    assert isinstance(parse(["--min-area", "2"]).min_area, float)
