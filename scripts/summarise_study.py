@@ -220,9 +220,21 @@ def timings_markdown(rows: Sequence[Mapping[str, Any]], setting: str) -> str:
 
 
 def timings_png(rows: Sequence[Mapping[str, Any]], setting: str) -> bytes:
-    """PNG bytes: per stage, every job's time (dots), our mean and sd (dot, whisker), the paper's (diamond).
+    """PNG bytes of ``timings_figure``."""
+    figure = timings_figure(rows, setting)
+    import matplotlib.pyplot as plt
 
-    The time axis is logarithmic (the stages differ by two orders of magnitude).
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", metadata={"Software": None})
+    plt.close(figure)
+    return buffer.getvalue()
+
+
+def timings_figure(rows: Sequence[Mapping[str, Any]], setting: str):
+    """Per stage, every job's time (dots), our mean and sd (dot, whisker), the paper's (diamond).
+
+    The time axis is logarithmic (the stages differ by two orders of magnitude). The title is
+    wrapped to fit above the plot (it is centred on the axes, which the stage labels push right).
     """
     import matplotlib
 
@@ -255,15 +267,12 @@ def timings_png(rows: Sequence[Mapping[str, Any]], setting: str) -> bytes:
     axes.set_xscale("log")
     axes.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda value, _: f"{value:g}"))
     axes.set_xlabel("wall time (s, log scale)")
-    wrapped = "\n".join(textwrap.wrap(setting, 95))
+    wrapped = "\n".join(textwrap.wrap(setting, 70))
     axes.set_title(f"Time per stage, this run beside the paper's\n{wrapped}", fontsize=9)
     axes.grid(True, axis="x", which="both", alpha=0.3)
     axes.legend(fontsize=7, loc="lower right")
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", metadata={"Software": None})
-    plt.close(figure)
-    return buffer.getvalue()
+    return figure
 
 
 def evolution_setting(evolution: Mapping[str, Any], seeds: Sequence[int]) -> str:
