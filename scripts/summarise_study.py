@@ -215,7 +215,8 @@ def timings_markdown(rows: Sequence[Mapping[str, Any]], setting: str) -> str:
             continue
         lines.append(f"| {row['stage']} | {row['unit']} | {row['n']} | " + " | ".join(
             _cell(row[k]) for k in ("mean_s", "sd_s", "min_s", "max_s", "peak_rss_mb")) + f" | {row['paper_s']:g} |")
-    lines += ["", f"Measured by Snakemake's benchmark files, on a shared machine (under load). {setting}"]
+    lines += ["", "Measured by Snakemake's benchmark files: each job's wall time on the machine that ran it, "
+              f"with whatever else it was running. {setting}"]
     return "\n".join(lines) + "\n"
 
 
