@@ -273,7 +273,6 @@ def test_timings_figure(tmp_path):
     assert "physics (evolution),evolve_controller" in (tmp_path / "t.csv").read_text()
 
 
-
 def test_the_timing_figures_title_fits_inside_the_figure(tmp_path):
     # Regression: the paper-setting sentence, wrapped at 95 characters, ran off the right edge
     # (the title is centred on the axes, which the stage labels push to the right).
@@ -282,12 +281,15 @@ def test_the_timing_figures_title_fits_inside_the_figure(tmp_path):
     setting = summarise_study.evolution_setting({"population": 100, "generations": 40, "seconds": 15.0},
                                                 [1, 2, 3, 4, 5])
     figure = summarise_study.timings_figure(rows, setting)
-    renderer = figure.canvas.get_renderer()
-    box = figure.bbox
+    import matplotlib.pyplot as plt  # after the stage chose its backend
+
     title = figure.axes[0].title
-    extent = title.get_window_extent(renderer)
+    extent = title.get_window_extent(figure.canvas.get_renderer())
+    box = figure.bbox
+    plt.close(figure)
     assert "five seeds" in title.get_text()
     assert box.x0 <= extent.x0 and extent.x1 <= box.x1 and extent.y1 <= box.y1, (extent, box)
+
 
 def test_film_strips_pick_an_example_per_level(tmp_path):
     sprite = np.zeros((60, 40, 4), dtype=np.uint8)
