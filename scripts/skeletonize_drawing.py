@@ -95,6 +95,7 @@ from doodlewalk.artifacts import (  # noqa: E402
     write_skeleton,
 )
 from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
+from doodlewalk import body_parts  # noqa: E402
 
 log = logging.getLogger("skeletonize_drawing")
 
@@ -1467,13 +1468,22 @@ def _document(mask, settings, drawing_name, pts, bones, dist, frame) -> dict:
         "root_bone": 0,
     }
     check_skeleton_tree(doc, drawing_name)
+    parts = body_parts.body_parts(doc)
+    for bone, kind, role in zip(doc["bones"], parts.kinds(), parts.roles()):
+        bone["part"], bone["role"] = kind, role
     return doc
 
 
 # --------------------------------------------------------------------------- drawing
 
-_PALETTE = [(200, 120, 0), (0, 160, 0), (180, 0, 180), (0, 140, 230), (120, 80, 20), (160, 160, 0),
-            (90, 0, 200), (0, 110, 110)]
+# BGR colours of the bones by role: supports blue, carried limbs orange, the trunk red.
+_ROLE_COLOURS = {"support": (200, 110, 0), "carried": (0, 140, 255), "trunk": (40, 0, 200)}
+
+
+def _bone_colour(bone: dict) -> tuple[int, int, int]:
+    if bone.get("part") == "trunk":
+        return _ROLE_COLOURS["trunk"]
+    return _ROLE_COLOURS.get(bone.get("role", "support"), _ROLE_COLOURS["support"])
 
 
 def draw_skeleton(sprite_rgba: np.ndarray | None, sprite_origin_xy, skeleton: dict, max_side: int = 1024) -> np.ndarray:
@@ -1483,8 +1493,9 @@ def draw_skeleton(sprite_rgba: np.ndarray | None, sprite_origin_xy, skeleton: di
     top-left corner is at ``sprite_origin_xy`` = (x0, y0) in mask pixels. It
     is composited over white on a canvas covering the sprite and the skeleton
     (plus a margin), scaled so its longer side is at most ``max_side`` px.
-    Bones are coloured lines over translucent capsules of their width; the
-    root bone is thick red; joints are white circles; limb tips green dots.
+    Bones are lines over translucent capsules of their width, coloured by
+    role (supports blue, carried limbs orange, the trunk red); the root bone
+    is drawn twice as thick; joints are white circles; limb tips green dots.
     """
     pts = np.array([[j["x"], j["y"]] for j in skeleton["joints"]], dtype=float)
     ox, oy = float(sprite_origin_xy[0]), float(sprite_origin_xy[1])
@@ -1517,14 +1528,14 @@ def draw_skeleton(sprite_rgba: np.ndarray | None, sprite_origin_xy, skeleton: di
     capsules = canvas.copy()
     for bone in skeleton["bones"]:
         a, b = bone["joints"]
-        colour = (0, 0, 220) if bone["id"] == root else _PALETTE[bone["id"] % len(_PALETTE)]
+        colour = _bone_colour(bone)
         pa, pb = tuple(int(v) for v in np.rint(P[a])), tuple(int(v) for v in np.rint(P[b]))
         cv2.line(capsules, pa, pb, colour, max(1, int(round(bone["width"] * s))), cv2.LINE_AA)
     canvas = cv2.addWeighted(capsules, 0.15, canvas, 0.85, 0)
     for bone in skeleton["bones"]:
         a, b = bone["joints"]
         is_root = bone["id"] == root
-        colour = (0, 0, 220) if is_root else _PALETTE[bone["id"] % len(_PALETTE)]
+        colour = _bone_colour(bone)
         pa, pb = tuple(int(v) for v in np.rint(P[a])), tuple(int(v) for v in np.rint(P[b]))
         cv2.line(canvas, pa, pb, colour, thick * (2 if is_root else 1), cv2.LINE_AA)
     for j in skeleton["joints"]:
@@ -1536,9 +1547,15 @@ def draw_skeleton(sprite_rgba: np.ndarray | None, sprite_origin_xy, skeleton: di
             cv2.circle(canvas, c, thick * 2, (255, 255, 255), -1, cv2.LINE_AA)
             cv2.circle(canvas, c, thick * 2, (0, 0, 0), max(1, thick // 2), cv2.LINE_AA)
     tips = sum(j["degree"] == 1 for j in skeleton["joints"])
-    text = f"{skeleton['drawing']}: {len(skeleton['bones'])} bones, {tips} tips (red = root)"
+    text = f"{skeleton['drawing']}: {len(skeleton['bones'])} bones, {tips} tips (thick = root)"
     fs = max(0.4, max(W, H) / 1400)
-    cv2.putText(canvas, text, (8, int(24 * fs + 6)), cv2.FONT_HERSHEY_SIMPLEX, fs, (0, 0, 0), max(1, int(fs * 2)), cv2.LINE_AA)
+    line = int(24 * fs + 6)
+    cv2.putText(canvas, text, (8, line), cv2.FONT_HERSHEY_SIMPLEX, fs, (0, 0, 0), max(1, int(fs * 2)), cv2.LINE_AA)
+    x = 8
+    for name, label in (("support", "supports"), ("carried", "carried"), ("trunk", "trunk")):
+        cv2.putText(canvas, label, (x, 2 * line), cv2.FONT_HERSHEY_SIMPLEX, fs, _ROLE_COLOURS[name],
+                    max(1, int(fs * 2)), cv2.LINE_AA)
+        x += int(cv2.getTextSize(label + "  ", cv2.FONT_HERSHEY_SIMPLEX, fs, max(1, int(fs * 2)))[0][0])
     return canvas
 
 

@@ -75,6 +75,19 @@ properties:
           type: [integer, "null"]
           minimum: 0
         length: {type: number, exclusiveMinimum: 0, description: Distance between the two joints in pixels.}
+        part:
+          description: >
+            What the bone is part of: a limb (a chain of bones from a tip through joints of degree 2
+            up to the first junction) or the trunk (on no limb). Joints inside the trunk get
+            physics.trunk_joint_range_rad.
+          enum: [limb, trunk]
+        role:
+          description: >
+            support: may stand on the ground (legs, hanging arms, a bug's side legs, a snake's
+            body); carried: the trunk and the limbs drawn ending in the top 40 % of the height
+            (head, raised arms, ears), which the evolution's touch rule keeps off the ground.
+            Written by the skeleton stage; a user may edit it. When absent it is derived the same way.
+          enum: [support, carried]
         width:
           type: number
           exclusiveMinimum: 0
