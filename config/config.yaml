@@ -147,6 +147,9 @@ physics:
   # modest span make drawings walk and crawl rather than flail (measured on the
   # corpus by tests/benchmarks/bench_motion_quality.py).
   joint_range_rad: 0.5
+  # Joints inside the trunk (bones on no limb; not in the paper) get their own span,
+  # so the body keeps its drawn shape while the limbs move.
+  trunk_joint_range_rad: 0.5
   motor_max_speed_rad_s: 2.0
   motor_torque: 1.0
   # A one-bone blob rolls on a virtual motor of this gain.
@@ -177,6 +180,11 @@ evolution:
   direction_hysteresis_rad: 0.05
   max_speed_m_s: 10.0
   max_rise_heights: 1.0
+  # Not in the paper (BipedalWalker's rule): a carried part (trunk, head, raised
+  # arms: skeleton.json's roles) within this fraction of the height of the ground
+  # ends the run as a touch, scored like a flip; checked every touch_every steps.
+  touch_height_fraction: 0.0
+  touch_every: 4
   check_every: 15
   failure_score: 0.0
   # The paper's genetic algorithm (revonet 0.2), used when optimizer is GA.

@@ -394,7 +394,7 @@ class SeedMotion:
     ``fitness`` the evolution's best fitness (m); ``distance_m`` the replay's signed
     centre-of-mass displacement to its end or early end (m); ``body_lengths`` its absolute
     value over the body length; ``cause``/``end_time_s`` how and when the run ended (the
-    replay keeps moving after an early end); ``replay`` the dict from ``creature.replay``;
+    replay stops there); ``replay`` the dict from ``creature.replay``;
     ``root`` the root bone's index.
     """
 
@@ -440,8 +440,11 @@ def analyse_seed(skeleton: Mapping[str, Any], genome: Mapping[str, Any], setting
     try:
         loop = find_loop(pose, settings.fps, settings)
     except ValueError as error:
-        raise ValueError(f"{source}: {error}; replay longer (motion.seconds) or lower motion.min_transient_s") \
-            from error
+        if replay["cause"] == "completed":
+            raise ValueError(f"{source}: {error}; replay longer (motion.seconds) or lower motion.min_transient_s") \
+                from error
+        loop = scored_span_loop(pose)  # ended too early for a loop search: it ranks on its distance
+    
     best = np.asarray(genome.get("best_fitness", []), float)
     return SeedMotion(
         seed=int(genome["seed"]),
@@ -456,6 +459,18 @@ def analyse_seed(skeleton: Mapping[str, Any], genome: Mapping[str, Any], setting
         replay=replay,
         root=plan.root,
     )
+
+
+def scored_span_loop(pose: np.ndarray) -> Loop:
+    """The loop of a run that ended too early for :func:`find_loop`: all its scored frames, one
+    aperiodic "cycle" (periodicity 0), so its seed still ranks by distance and pose."""
+    n = len(pose)
+    end = max(n - 1, 1)
+    seam = pose_difference(pose[end:end + 1], pose[:1]) if n > 1 else np.zeros(1)
+    tail = pose - pose.mean(axis=0)
+    return Loop(start=0, end=end, cycles=1, period_frames=float(end), periodic=False, periodicity=0.0,
+                transient_end=0, seam_error=float(np.sqrt(np.mean(seam * seam))),
+                motion_rad=float(np.sqrt(np.mean(tail * tail))), at_rest=False)
 
 
 def seed_score(body_lengths: float, periodicity: float, pose: float, settings: MotionSettings) -> float:

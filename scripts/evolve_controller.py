@@ -11,7 +11,8 @@ The genome NPZ holds, in this order: ``weights`` (the best genome found, float64
 ``layout`` (JSON: n_inputs, n_hidden, n_outputs), ``settings`` (JSON of the full settings
 used), ``drawing``, ``seed``, ``optimizer``, per generation ``best_fitness``, ``mean_fitness``,
 ``median_fitness`` (m) and ``early_ends`` (generations x causes, counts) with
-``early_end_causes`` (the cause names), ``best_generation``, ``best_distance_m`` (signed),
+``early_end_causes`` (the cause names), ``creature_steps`` (physics steps simulated per
+generation, summed over its individuals: the evolution's cost), ``best_generation``, ``best_distance_m`` (signed),
 and ``body_length_m``. The file is written deterministically (stored zip members with a
 fixed timestamp) and holds no wall time (that is in the log and Snakemake's benchmark file), so
 the same inputs give the same bytes.
@@ -246,7 +247,7 @@ CHECKPOINT_NAME = "evolution.checkpoint.npz"
 """File name of an evolution's checkpoint, beside its genome."""
 
 CHECKPOINT_KEYS = ("key", "generations_done", "best_fitness", "mean_fitness", "median_fitness", "early_ends",
-                   "best_weights", "best_so_far", "best_distance_m", "best_generation", "optimizer_state")
+                   "creature_steps", "best_weights", "best_so_far", "best_distance_m", "best_generation", "optimizer_state")
 
 
 def checkpoint_path(genome_path: str | Path) -> Path:
@@ -327,12 +328,14 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         optimizer = make_optimizer(evolution["optimizer"], layout.n_weights, evolution, int(seed))
         best, mean, median = np.zeros(generations), np.zeros(generations), np.zeros(generations)
         ends = np.zeros((generations, len(creature.CAUSES)), dtype=np.int64)
+        steps = np.zeros(generations, dtype=np.int64)
         best_weights, best_fitness, best_distance, best_generation = np.zeros(layout.n_weights), -np.inf, 0.0, -1
         first = 0
     else:
         optimizer = saved["optimizer"]
         best, mean, median = saved["best_fitness"], saved["mean_fitness"], saved["median_fitness"]
         ends = saved["early_ends"]
+        steps = saved["creature_steps"]
         best_weights, best_fitness = saved["best_weights"], float(saved["best_so_far"])
         best_distance, best_generation = float(saved["best_distance_m"]), int(saved["best_generation"])
         first = int(saved["generations_done"])
@@ -347,13 +350,14 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
             i = int(np.argmax(fitness))
             best[g], mean[g], median[g] = fitness[i], fitness.mean(), np.median(fitness)
             ends[g] = np.bincount(result.cause, minlength=len(creature.CAUSES))
+            steps[g] = int(result.steps.sum())
             if fitness[i] > best_fitness:
                 best_weights, best_fitness = genomes[i].copy(), float(fitness[i])
                 best_distance, best_generation = float(result.distance[i]), g
             if checkpoint is not None and g + 1 < generations:
                 save_checkpoint(checkpoint, {
                     "key": key, "generations_done": np.int64(g + 1), "best_fitness": best,
-                    "mean_fitness": mean, "median_fitness": median, "early_ends": ends,
+                    "mean_fitness": mean, "median_fitness": median, "early_ends": ends, "creature_steps": steps,
                     "best_weights": best_weights, "best_so_far": np.float64(best_fitness),
                     "best_distance_m": np.float64(best_distance), "best_generation": np.int64(best_generation),
                     "optimizer_state": np.frombuffer(pickle.dumps(optimizer, protocol=5), dtype=np.uint8)})
@@ -374,6 +378,7 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         "median_fitness": median,
         "early_ends": ends,
         "early_end_causes": np.array(creature.CAUSES),
+        "creature_steps": steps,
         "best_generation": np.int64(best_generation),
         "best_distance_m": np.float64(best_distance),
         "body_length_m": np.float64(plan.body_length_m),
@@ -381,7 +386,7 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
 
 
 GENOME_KEYS = ("weights", "layout", "settings", "drawing", "seed", "optimizer", "best_fitness", "mean_fitness",
-               "median_fitness", "early_ends", "early_end_causes", "best_generation", "best_distance_m",
+               "median_fitness", "early_ends", "early_end_causes", "creature_steps", "best_generation", "best_distance_m",
                "body_length_m")
 
 

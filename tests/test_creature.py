@@ -191,7 +191,8 @@ def test_replay_matches_evaluation_and_gives_frames():
     genome = genomes(plan, 1, seed=5, scale=0.3)[0]
     evaluation = creature.evaluate(plan, genome[None], None, 2.0)
     frames = creature.replay(doc, genome, None, 2.0, fps=30)
-    assert frames["positions"].shape == (61, 8, 2) and frames["angles"].shape == (61, 8)
+    n_frames = int(evaluation.steps[0]) // 2 + 1  # 60 steps/s, 30 frames/s: the replay stops at the run's end
+    assert frames["positions"].shape == (n_frames, 8, 2) and frames["angles"].shape == (n_frames, 8)
     assert frames["fitness"] == evaluation.fitness[0]
     assert frames["cause"] == creature.CAUSES[evaluation.cause[0]]
     assert np.allclose(frames["positions"][0], plan.centres)
@@ -295,3 +296,72 @@ def test_inertia_floor_keeps_masses_and_bounds_inertia_ratio():
     inertias = np.array([b.inertia for b in floored.bodies])
     assert inertias.min() >= 0.1 * inertias.max() * (1 - 1e-6)  # Box2D stores float32
     assert np.array([b.inertia for b in free.bodies]).min() < 0.01 * inertias.max()
+
+
+def test_replay_stops_where_the_evolution_stopped_scoring():
+    """Regression: the replay kept simulating after an early end, so a loop could be cut from
+    frames the evolution never scored (after the body flipped)."""
+    doc = skeleton("stick")
+    plan = creature.plan_creature(doc)
+    candidates = genomes(plan, 12, seed=3, scale=2.0)
+    evaluation = creature.evaluate(plan, candidates, None, 3.0)
+    early = np.flatnonzero(evaluation.cause != creature.COMPLETED)
+    assert len(early), "strong random controllers should end some runs early"
+    i = int(early[0])
+    frames = creature.replay(doc, candidates[i], None, 3.0, fps=30)
+    assert frames["cause"] == creature.CAUSES[evaluation.cause[i]]
+    assert frames["time"][-1] <= frames["end_time"] + 1e-9
+    assert frames["end_time"] - frames["time"][-1] < 2.0 / 60 + 1e-9
+    assert len(frames["time"]) == len(frames["positions"]) == len(frames["angles"]) < 91
+    # Without the rules the same genome plays the whole 3 s.
+    whole = creature.replay(doc, candidates[i], NO_RULES, 3.0, fps=30)
+    assert len(whole["time"]) == 91
+    assert np.allclose(whole["positions"][:len(frames["time"])], frames["positions"])
+
+
+def test_roles_of_the_example_creatures():
+    plan = creature.plan_creature(skeleton("stick"))
+    # The trunk (hips to chest), the head and the arms (their bones' centres in the top 40 %) are
+    # carried; the legs support.
+    assert plan.carried.tolist() == [True, True, False, False, False, False, True, True]
+    assert plan.trunk.tolist() == [True, False, False, False, False, False, False, False]
+    stored = skeleton("stick")
+    for bone in stored["bones"]:
+        bone["role"] = "carried" if bone["id"] == 2 else "support"
+    assert creature.plan_creature(stored).carried.tolist() == [False, False, True] + [False] * 5
+
+
+def test_a_carried_part_touching_the_ground_ends_the_run():
+    # Joints free to fold and no motor torque: the stick figure collapses onto its chest or head.
+    floppy = {"joint_range_rad": 3.0, "trunk_joint_range_rad": 3.0}
+    plan = creature.plan_creature(skeleton("stick"), floppy)
+    passive = {"physics": floppy,
+               "evolution": {**NO_RULES["evolution"], "touch_height_fraction": 0.02, "touch_every": 1}}
+    evaluation, _ = creature.simulate(plan, genomes(plan, 1), passive, 4.0, motors=False)
+    assert creature.CAUSES[evaluation.cause[0]] == "touch"
+    assert 0 < evaluation.end_time[0] < 4.0
+    off = {"physics": floppy, "evolution": {**passive["evolution"], "touch_height_fraction": 0.0}}
+    evaluation, _ = creature.simulate(plan, genomes(plan, 1), off, 4.0, motors=False)
+    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+
+
+def test_parts_that_touch_the_ground_as_drawn_are_exempt_from_the_touch_rule():
+    # A snake lying along the ground: one chain, every part low; the rule must not end it at once.
+    points = [(40 * i, 100 + (5 if i % 2 else 0)) for i in range(6)]
+    doc = creature.skeleton_from_points("snake", points, [(i, i + 1) for i in range(5)], 2, 20.0, height_px=40.0)
+    for bone in doc["bones"]:
+        bone["role"] = "carried"
+    plan = creature.plan_creature(doc)
+    settings = {"evolution": {**NO_RULES["evolution"], "touch_height_fraction": 0.02, "touch_every": 1}}
+    evaluation, _ = creature.simulate(plan, genomes(plan, 2), settings, 1.0)
+    assert (evaluation.cause == creature.COMPLETED).all()
+
+
+def test_trunk_joints_get_their_own_range():
+    doc = creature.example_skeleton("twelve")
+    plan = creature.plan_creature(doc)
+    assert plan.trunk.any()
+    built = creature.build_world(plan, {"trunk_joint_range_rad": 0.1, "joint_range_rad": 0.6})
+    for joint, child in zip(built.joints, plan.joint_child):
+        span = 0.1 if plan.trunk[child] else 0.6
+        assert joint.upperLimit == pytest.approx(span) and joint.lowerLimit == pytest.approx(-span)

@@ -259,8 +259,12 @@ def check_motion(motion: dict, source: str | os.PathLike) -> None:
     if not 0 <= loop["start_frame"] < loop["end_frame"] <= frames:
         raise ArtifactError(f"{source}: loop frames {loop['start_frame']}..{loop['end_frame']} are not within "
                             f"0..{frames}")
-    if motion["chosen_seed"] not in [s["seed"] for s in motion["seeds"]]:
+    chosen = [s for s in motion["seeds"] if s["seed"] == motion["chosen_seed"]]
+    if not chosen:
         raise ArtifactError(f"{source}: chosen_seed {motion['chosen_seed']} is not among the seeds")
+    if frames and times[-1] > chosen[0]["end_time_s"] + 1e-6:
+        raise ArtifactError(f"{source}: frames run to {times[-1]:g} s, after the chosen seed's run ended at "
+                            f"{chosen[0]['end_time_s']:g} s (those frames were never scored)")
 
 
 def validate_motion(motion: Any, source: str | os.PathLike) -> None:

@@ -107,6 +107,8 @@ import numpy as np
 import Box2D
 from Box2D import _Box2D
 
+from doodlewalk import body_parts
+
 # Unbound SWIG functions: calling them through ``map`` avoids a Python-level property lookup
 # per joint and per body in the inner loop (the bottleneck, not Box2D itself).
 _BODY_ANGLE = _Box2D.b2Body___GetAngle
@@ -124,9 +126,9 @@ _CREATE_FIXTURE = _Box2D.b2Body___CreateFixture
 _CREATE_JOINT = _Box2D.b2World___CreateJoint
 _POLYGON_RADIUS = Box2D.b2_polygonRadius
 
-CAUSES = ("completed", "flip", "jitter", "speed", "height")
+CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch")
 """Names of how a run ended, indexed by the codes in :class:`Evaluation`.cause."""
-COMPLETED, FLIP, JITTER, SPEED, HEIGHT = range(len(CAUSES))
+COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH = range(len(CAUSES))
 
 DEFAULT_PHYSICS: dict[str, Any] = {
     "steps_per_second": 60,
@@ -141,6 +143,7 @@ DEFAULT_PHYSICS: dict[str, Any] = {
     "min_inertia_fraction": 0.1,
     "self_collision": False,
     "joint_range_rad": 0.5,
+    "trunk_joint_range_rad": 0.5,
     "motor_max_speed_rad_s": 2.0,
     "motor_torque": 1.0,
     "blob_gain": 5.0,
@@ -160,6 +163,8 @@ DEFAULT_EVOLUTION: dict[str, Any] = {
     "direction_hysteresis_rad": 0.05,
     "max_speed_m_s": 10.0,
     "max_rise_heights": 1.0,
+    "touch_height_fraction": 0.0,
+    "touch_every": 4,
     "check_every": 15,
     "failure_score": 0.0,
     "ga_tournament": 3,
@@ -236,6 +241,8 @@ class Plan:
     height_m: float
     body_length_m: float
     masses: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    carried: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    trunk: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
 
     @property
     def n_bones(self) -> int:
@@ -271,6 +278,15 @@ def _part_polygon(length: float, width: float) -> np.ndarray:
     return np.asarray(points, dtype=float)
 
 
+def _roles(skeleton: Mapping[str, Any], min_part_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per bone: carried (the skeleton's stored ``role``, else :func:`body_parts.body_parts`'s) and trunk."""
+    parts = body_parts.body_parts(skeleton, min_part_m)
+    stored = [b.get("role") for b in skeleton["bones"]]
+    carried = (np.array([r == body_parts.CARRIED for r in stored], bool) if all(stored)
+               else parts.carried.copy())
+    return carried, parts.trunk.copy()
+
+
 def plan_creature(skeleton: Mapping[str, Any], physics: Mapping[str, Any] | None = None) -> Plan:
     """Turn a skeleton document (pixels, y down) into a :class:`Plan` (metres, y up) on the ground."""
     physics = physics_settings(physics)
@@ -303,6 +319,7 @@ def plan_creature(skeleton: Mapping[str, Any], physics: Mapping[str, Any] | None
     joint_child = np.array(children, dtype=int)
     anchors = (start[joint_child] + shift) if children else np.zeros((0, 2))
     origin_px = np.array([-shift[0] * ppm, shift[1] * ppm])  # pixel that maps to world (0, 0)
+    carried, trunk = _roles(skeleton, min_part)
     extent = world_vertices.reshape(-1, 2)
     return Plan(
         drawing=str(skeleton.get("drawing", "")),
@@ -320,6 +337,8 @@ def plan_creature(skeleton: Mapping[str, Any], physics: Mapping[str, Any] | None
         height_m=float(extent[:, 1].max() - extent[:, 1].min()),
         body_length_m=float(extent[:, 0].max() - extent[:, 0].min()),
         masses=areas * float(physics["density_kg_m2"]),
+        carried=carried,
+        trunk=trunk,
     )
 
 
@@ -463,10 +482,12 @@ class Blueprint:
             physics = self._physics
             weight = sum(body.mass for body in bodies) * float(physics["gravity_m_s2"])
             for parent, child in zip(self.parents, self.children):
+                # A joint inside the trunk (its child on no limb) keeps the body's drawn shape.
+                span = float(physics["trunk_joint_range_rad" if self.plan.trunk[child] else "joint_range_rad"])
                 self.joint_defs.append(Box2D.b2RevoluteJointDef(
                     bodyA=bodies[parent], bodyB=bodies[child], anchor=tuple(self.plan.anchors[len(self.joint_defs)]),
                     collideConnected=False, enableLimit=True,
-                    lowerAngle=-float(physics["joint_range_rad"]), upperAngle=float(physics["joint_range_rad"]),
+                    lowerAngle=-span, upperAngle=span,
                     enableMotor=True, motorSpeed=0.0,
                     maxMotorTorque=float(physics["motor_torque"]) * weight * float(self.plan.lengths[child])))
         joints = []
@@ -579,6 +600,17 @@ def simulate(
     hysteresis = float(evolution["direction_hysteresis_rad"])
     decay = math.exp(-dt / 1.0)
     motor_speed = float(physics["motor_max_speed_rad_s"])
+    # Touch: a carried part (trunk, head, raised arm) comes within this height of the ground. Parts
+    # that touch it as drawn (a bug's belly, a snake) are exempt: the rule is for getting down.
+    touch_height = float(evolution["touch_height_fraction"]) * plan.height_m
+    touch_every = max(int(evolution["touch_every"]), 1)
+    touch_parts = np.zeros(0, dtype=int)
+    if touch_height > 0 and not plan.is_blob:
+        reach0, _ = body_parts.part_extents(plan.lengths, plan.widths / 2, plan.angles)
+        low0 = plan.centres[:, 1] - reach0 - _POLYGON_RADIUS
+        touch_parts = np.flatnonzero(plan.carried & (low0 > touch_height))
+    touch_lengths, touch_half_widths = plan.lengths[touch_parts], plan.widths[touch_parts] / 2
+    touch_floor = touch_height + _POLYGON_RADIUS
     if take is None:
         order = iter(range(n))
         take = lambda: next(order, None)  # noqa: E731
@@ -732,12 +764,21 @@ def simulate(
             flipped = np.abs(features[:, n_j]) > flip_limit
             high = inputs[:, c_rise] > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
-            bad = fast | flipped | high | jittery
+            touched = np.zeros(m, dtype=bool)
+            if len(touch_parts):
+                rows = np.arange(m) if aligned and k % touch_every == 0 else (
+                    np.zeros(0, int) if aligned else np.flatnonzero(age % touch_every == 0))
+                if len(rows):
+                    heights = _body_positions(builts, ids[rows], n_b)[:, touch_parts, 1]
+                    reach, _ = body_parts.part_extents(touch_lengths, touch_half_widths, angles[rows][:, touch_parts])
+                    touched[rows] = ((heights - reach) <= touch_floor).any(axis=1)
+            bad = fast | flipped | high | jittery | touched
             if not all_scored:
                 bad &= scored
             done = age >= n_steps
             if bad.any():
-                rule = np.where(fast, SPEED, np.where(high, HEIGHT, np.where(jittery, JITTER, FLIP)))
+                rule = np.where(fast, SPEED, np.where(high, HEIGHT, np.where(jittery, JITTER,
+                                                                             np.where(flipped, FLIP, TOUCH))))
                 rows = np.flatnonzero(bad)
                 who = ids[rows]
                 cause[who] = rule[rows]
@@ -848,7 +889,7 @@ def simulate(
     mean_dev = np.array([float(np.mean(row[:n_j])) if n_j else 0.0 for row in per_step]) + per_step[:, n_j]
     pose_factor = np.exp(-float(evolution["pose_weight"]) * mean_dev)
     fitness = np.abs(distance) * pose_factor
-    partial = (cause == FLIP) | (cause == JITTER)
+    partial = (cause == FLIP) | (cause == JITTER) | (cause == TOUCH)
     fitness[partial] *= end_step[partial] / max(n_steps, 1)
     failed = (cause == SPEED) | (cause == HEIGHT)
     fitness[failed] = float(evolution["failure_score"])
@@ -902,9 +943,10 @@ def replay(
     """Replay one genome and return each bone's transform per frame.
 
     Frames are taken every ``steps_per_second / fps`` physics steps (which must be a whole
-    number; 60 steps/s allows fps 60, 30, 20, 15, 12, 10, ...). The creature keeps moving after
-    an early-end rule fires (``end_time`` and ``cause`` say when and why the evolution would
-    have stopped it). Returns a dict:
+    number; 60 steps/s allows fps 60, 30, 20, 15, 12, 10, ...). The replay ends where the
+    evolution's run of this genome ended (``end_time`` and ``cause`` say when and why): frames
+    after an early end were never scored, so none is returned (the last frame is the last one
+    at or before the end). Returns a dict:
 
     * ``time`` (F,) s; ``positions`` (F, B, 2) m, each bone's midpoint in the world (y up);
       ``angles`` (F, B) rad, each bone's direction (proximal to distal, counter-clockwise);
@@ -919,15 +961,17 @@ def replay(
     steps_per_frame = float(settings["physics"]["steps_per_second"]) / float(fps)
     if abs(steps_per_frame - round(steps_per_frame)) > 1e-9 or steps_per_frame < 1:
         raise ValueError(f"fps {fps} does not divide steps_per_second {settings['physics']['steps_per_second']}")
+    every = int(round(steps_per_frame))
     evaluation, recording = simulate(plan, np.asarray(genome, float)[None], settings, seconds,
-                                     stop_on_early_end=False, record_every=int(round(steps_per_frame)))
-    positions = recording["positions"][:, 0]
-    angles = recording["angles"][:, 0]
+                                     record_every=every)
+    frames = int(evaluation.steps[0]) // every + 1
+    positions = recording["positions"][:frames, 0]
+    angles = recording["angles"][:frames, 0]
     ppm = plan.pixels_per_metre
     positions_px = np.stack([plan.origin_px[0] + positions[..., 0] * ppm,
                              plan.origin_px[1] - positions[..., 1] * ppm], axis=-1)
     return {
-        "time": recording["time"],
+        "time": recording["time"][:frames],
         "positions": positions,
         "angles": angles,
         "positions_px": positions_px,

@@ -398,6 +398,14 @@ properties:
         maximum: 3.2
         description: Joint limit each way from the drawn angle, in radians (the joint's angle span is twice this).
         default: 0.5
+      trunk_joint_range_rad:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 3.2
+        description: >
+          Joint limit each way (radians) of a joint inside the trunk (its child bone on no limb,
+          skeleton.json's kind "trunk"), so the body keeps its drawn shape while the limbs move.
+        default: 0.5
       motor_max_speed_rad_s:
         type: number
         exclusiveMinimum: 0
@@ -478,6 +486,22 @@ properties:
         exclusiveMinimum: 0
         description: The root rising more than this many creature heights above its start ends the run as an exploit.
         default: 1.0
+      touch_height_fraction:
+        type: number
+        minimum: 0
+        maximum: 0.5
+        description: >
+          A carried part (the trunk, or a limb drawn ending in the top 40 % of the height:
+          skeleton.json's role "carried") coming within this fraction of the creature's height of
+          the ground ends the run as a touch: the body crawls, sits or lies instead of walking
+          (BipedalWalker's rule, where the hull touching the ground ends the episode). Parts that
+          touch the ground as drawn are exempt; 0 turns the rule off.
+        default: 0.0
+      touch_every:
+        type: integer
+        minimum: 1
+        description: The touch rule is checked every this many physics steps.
+        default: 4
       check_every:
         type: integer
         minimum: 1

@@ -60,8 +60,11 @@ properties:
         pose_consistency: {type: number, minimum: 0, maximum: 1, description: The fitness's pose factor exp(-k D) over the replay.}
         score: {type: number, minimum: 0, description: The choice's score (see choice.score).}
         cause:
-          description: How the replayed run ended by the evolution's rules (it keeps moving after an early end).
-          enum: [completed, flip, jitter, speed, height]
+          description: >
+            How the run ended by the evolution's rules: completed, or an early end (flip: the root
+            turned too far; jitter: a joint reversed too often; speed, height: an exploit of the
+            physics; touch: a carried part, such as the trunk or the head, touched the ground).
+          enum: [completed, flip, jitter, speed, height, touch]
         end_time_s: {type: number, minimum: 0, description: When the run ended by those rules (s); the replay's length if completed.}
   fps:
     description: Frames per second of the frame arrays (divides the physics' steps per second).
@@ -72,7 +75,10 @@ properties:
     type: integer
     minimum: 1
   time_s:
-    description: Time of each frame (s), from 0, of the chosen genome's whole replay (F frames).
+    description: >
+      Time of each frame (s), from 0, of the chosen genome's replay (F frames). The replay
+      stops where the evolution's run of that genome ended (the chosen seed's end_time_s): every
+      frame is one that the evolution scored, and the loop lies among them.
     type: array
     minItems: 1
     items: {type: number, minimum: 0}
