@@ -325,3 +325,27 @@ def test_the_rule_chooses_a_motion_from_a_tiny_evolution(tmp_path):
     log = (tmp_path / "logs" / "choose_motion" / "03_quadruped_marker.log").read_text()
     assert "chose seed" in log
     assert (tmp_path / "benchmarks" / "choose_motion" / "03_quadruped_marker.tsv").exists()
+
+
+def test_a_run_that_ended_early_gives_only_frames_the_evolution_scored(tmp_path):
+    """Regression: the replay went on after an early end and the loop could be cut from frames
+    after the body flipped, which the evolution never scored."""
+    skeleton = creature.example_skeleton("stick")
+    artifacts.write_skeleton(tmp_path / "skeleton.json", skeleton)
+    # A flip limit so tight that every run ends early (stick figures wobble more than 0.02 rad).
+    settings = {"evolution": {"population": 8, "generations": 2, "seconds": 3.0, "flip_limit_rad": 0.02}}
+    path = tmp_path / "seed1" / "genome.npz"
+    evolve_controller.write_genome(path, evolve_controller.evolve(skeleton, settings, 1))
+    out = tmp_path / "motion.json"
+    choose_motion.choose_file(tmp_path / "skeleton.json", [path], out, MotionSettings())
+    motion = artifacts.read_motion(out)
+    seed = motion["seeds"][0]
+    assert seed["cause"] == "flip" and seed["end_time_s"] < 3.0
+    assert motion["time_s"][-1] <= seed["end_time_s"] + 1e-6
+    assert motion["loop"]["end_frame"] < len(motion["time_s"])
+    # A document whose frames run past the chosen seed's end is refused.
+    broken = json.loads(out.read_text())
+    broken["seeds"][0]["end_time_s"] = motion["time_s"][-1] / 2
+    (tmp_path / "broken.json").write_text(json.dumps(broken))
+    with pytest.raises(artifacts.ArtifactError, match="broken.json.*never scored"):
+        artifacts.read_motion(tmp_path / "broken.json")
