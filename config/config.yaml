@@ -184,6 +184,9 @@ evolution:
   # arms: skeleton.json's roles) within this fraction of the height of the ground
   # ends the run as a touch, scored like a flip; checked every touch_every steps.
   touch_height_fraction: 0.0
+  # Not in the paper: the top of the part drawn highest sinking below this share
+  # of its drawn height ends the run as a crouch (0: off).
+  min_stature_fraction: 0.0
   touch_every: 4
   check_every: 15
   failure_score: 0.0

@@ -365,3 +365,19 @@ def test_trunk_joints_get_their_own_range():
     for joint, child in zip(built.joints, plan.joint_child):
         span = 0.1 if plan.trunk[child] else 0.6
         assert joint.upperLimit == pytest.approx(span) and joint.lowerLimit == pytest.approx(-span)
+
+
+def test_a_body_sinking_below_its_stature_ends_the_run_as_a_crouch():
+    floppy = {"joint_range_rad": 3.0, "trunk_joint_range_rad": 3.0}
+    plan = creature.plan_creature(skeleton("stick"), floppy)
+    rules = {"physics": floppy, "evolution": {**NO_RULES["evolution"], "min_stature_fraction": 0.7, "touch_every": 1}}
+    evaluation, rec = creature.simulate(plan, genomes(plan, 1), rules, 4.0, motors=False, record_every=1)
+    assert creature.CAUSES[evaluation.cause[0]] == "crouch"
+    # It ended at the first step where the head's top (the highest part) was under 70 % of its height.
+    end = int(evaluation.steps[0])
+    head_top = rec["positions"][:, 0, 1, 1] + plan.lengths[1] / 2 * np.abs(np.sin(rec["angles"][:, 0, 1]))
+    assert 0 < end < 240 and head_top[end] < 0.7 * head_top[0] + plan.widths[1] / 2
+    standing = creature.plan_creature(skeleton("stick"))
+    evaluation, _ = creature.simulate(standing, genomes(standing, 1), {"evolution": rules["evolution"]}, 2.0,
+                                      motors=False)
+    assert creature.CAUSES[evaluation.cause[0]] == "completed", "standing as drawn is not a crouch"

@@ -126,9 +126,9 @@ _CREATE_FIXTURE = _Box2D.b2Body___CreateFixture
 _CREATE_JOINT = _Box2D.b2World___CreateJoint
 _POLYGON_RADIUS = Box2D.b2_polygonRadius
 
-CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch")
+CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch", "crouch")
 """Names of how a run ended, indexed by the codes in :class:`Evaluation`.cause."""
-COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH = range(len(CAUSES))
+COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH, CROUCH = range(len(CAUSES))
 
 DEFAULT_PHYSICS: dict[str, Any] = {
     "steps_per_second": 60,
@@ -164,6 +164,7 @@ DEFAULT_EVOLUTION: dict[str, Any] = {
     "max_speed_m_s": 10.0,
     "max_rise_heights": 1.0,
     "touch_height_fraction": 0.0,
+    "min_stature_fraction": 0.0,
     "touch_every": 4,
     "check_every": 15,
     "failure_score": 0.0,
@@ -611,6 +612,12 @@ def simulate(
         touch_parts = np.flatnonzero(plan.carried & (low0 > touch_height))
     touch_lengths, touch_half_widths = plan.lengths[touch_parts], plan.widths[touch_parts] / 2
     touch_floor = touch_height + _POLYGON_RADIUS
+    # Stature: the part drawn highest must keep its top above a share of its drawn height.
+    min_stature = 0.0 if plan.is_blob else float(evolution["min_stature_fraction"])
+    reach0, _ = body_parts.part_extents(plan.lengths, plan.widths / 2, plan.angles)
+    top_part = int(np.argmax(plan.centres[:, 1] + reach0))
+    min_top = min_stature * float(plan.centres[top_part, 1] + reach0[top_part])
+    posture_parts = np.union1d(touch_parts, [top_part] if min_stature > 0 else [])
     if take is None:
         order = iter(range(n))
         take = lambda: next(order, None)  # noqa: E731
@@ -765,20 +772,26 @@ def simulate(
             high = inputs[:, c_rise] > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
             touched = np.zeros(m, dtype=bool)
-            if len(touch_parts):
+            crouched = np.zeros(m, dtype=bool)
+            if len(posture_parts):
                 rows = np.arange(m) if aligned and k % touch_every == 0 else (
                     np.zeros(0, int) if aligned else np.flatnonzero(age % touch_every == 0))
                 if len(rows):
-                    heights = _body_positions(builts, ids[rows], n_b)[:, touch_parts, 1]
-                    reach, _ = body_parts.part_extents(touch_lengths, touch_half_widths, angles[rows][:, touch_parts])
-                    touched[rows] = ((heights - reach) <= touch_floor).any(axis=1)
-            bad = fast | flipped | high | jittery | touched
+                    heights = _body_positions(builts, ids[rows], n_b)[..., 1]
+                    if len(touch_parts):
+                        reach, _ = body_parts.part_extents(touch_lengths, touch_half_widths,
+                                                           angles[rows][:, touch_parts])
+                        touched[rows] = ((heights[:, touch_parts] - reach) <= touch_floor).any(axis=1)
+                    if min_stature > 0:
+                        reach, _ = body_parts.part_extents(plan.lengths[top_part], plan.widths[top_part] / 2,
+                                                           angles[rows][:, top_part])
+                        crouched[rows] = heights[:, top_part] + reach < min_top
+            bad = fast | flipped | high | jittery | touched | crouched
             if not all_scored:
                 bad &= scored
             done = age >= n_steps
             if bad.any():
-                rule = np.where(fast, SPEED, np.where(high, HEIGHT, np.where(jittery, JITTER,
-                                                                             np.where(flipped, FLIP, TOUCH))))
+                rule = np.select([fast, high, jittery, flipped, touched], [SPEED, HEIGHT, JITTER, FLIP, TOUCH], CROUCH)
                 rows = np.flatnonzero(bad)
                 who = ids[rows]
                 cause[who] = rule[rows]
@@ -889,7 +902,7 @@ def simulate(
     mean_dev = np.array([float(np.mean(row[:n_j])) if n_j else 0.0 for row in per_step]) + per_step[:, n_j]
     pose_factor = np.exp(-float(evolution["pose_weight"]) * mean_dev)
     fitness = np.abs(distance) * pose_factor
-    partial = (cause == FLIP) | (cause == JITTER) | (cause == TOUCH)
+    partial = (cause == FLIP) | (cause == JITTER) | (cause == TOUCH) | (cause == CROUCH)
     fitness[partial] *= end_step[partial] / max(n_steps, 1)
     failed = (cause == SPEED) | (cause == HEIGHT)
     fitness[failed] = float(evolution["failure_score"])

@@ -497,10 +497,19 @@ properties:
           (BipedalWalker's rule, where the hull touching the ground ends the episode). Parts that
           touch the ground as drawn are exempt; 0 turns the rule off.
         default: 0.0
+      min_stature_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: >
+          The top of the part drawn highest (a head, ears) sinking below this fraction of its
+          drawn height ends the run as a crouch: the body squats or sits instead of standing
+          tall. Checked with the touch rule; 0 turns it off; not for a one-bone blob.
+        default: 0.0
       touch_every:
         type: integer
         minimum: 1
-        description: The touch rule is checked every this many physics steps.
+        description: The touch and crouch rules are checked every this many physics steps.
         default: 4
       check_every:
         type: integer

@@ -63,8 +63,9 @@ properties:
           description: >
             How the run ended by the evolution's rules: completed, or an early end (flip: the root
             turned too far; jitter: a joint reversed too often; speed, height: an exploit of the
-            physics; touch: a carried part, such as the trunk or the head, touched the ground).
-          enum: [completed, flip, jitter, speed, height, touch]
+            physics; touch: a carried part, such as the trunk or the head, touched the ground;
+            crouch: the part drawn highest sank below evolution.min_stature_fraction of its height).
+          enum: [completed, flip, jitter, speed, height, touch, crouch]
         end_time_s: {type: number, minimum: 0, description: When the run ended by those rules (s); the replay's length if completed.}
   fps:
     description: Frames per second of the frame arrays (divides the physics' steps per second).
