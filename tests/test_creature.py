@@ -381,3 +381,14 @@ def test_a_body_sinking_below_its_stature_ends_the_run_as_a_crouch():
     evaluation, _ = creature.simulate(standing, genomes(standing, 1), {"evolution": rules["evolution"]}, 2.0,
                                       motors=False)
     assert creature.CAUSES[evaluation.cause[0]] == "completed", "standing as drawn is not a crouch"
+
+
+def test_a_body_that_is_one_chain_supports_on_its_whole_length():
+    # A snake drawn with its head raised: no junction, so no part of it is carried.
+    points = [(0, 100), (40, 100), (80, 100), (110, 70), (120, 30)]
+    doc = creature.skeleton_from_points("snake", points, [(i, i + 1) for i in range(4)], 1, 20.0)
+    assert creature.plan_creature(doc).carried.tolist() == [False] * 4
+    from doodlewalk import body_parts
+    parts = body_parts.body_parts(doc)
+    assert parts.one_chain and parts.carried.any(), "the gait measures' rule still sees the raised head"
+    assert parts.roles() == ["support"] * 4

@@ -45,8 +45,18 @@ class BodyParts:
     def trunk(self) -> np.ndarray:
         return ~self.on_limb
 
+    @property
+    def one_chain(self) -> bool:
+        """The skeleton has no junction: a worm, a snake, a blob."""
+        return not self.trunk.any() and len(self.limbs) <= 2
+
     def roles(self) -> list[str]:
-        """``"carried"`` or ``"support"`` per bone."""
+        """``"carried"`` or ``"support"`` per bone, as skeleton.json stores them and the evolution
+        uses them: a body that is one chain (a worm, a snake) moves on its whole length, so all
+        of it supports, even where a tip was drawn raised (the gait measures keep the rule as is,
+        and judge such bodies by their pace and rhythm alone)."""
+        if self.one_chain:
+            return [SUPPORT] * len(self.carried)
         return [CARRIED if c else SUPPORT for c in self.carried]
 
     def kinds(self) -> list[str]:

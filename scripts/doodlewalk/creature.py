@@ -283,9 +283,8 @@ def _roles(skeleton: Mapping[str, Any], min_part_m: float) -> tuple[np.ndarray, 
     """Per bone: carried (the skeleton's stored ``role``, else :func:`body_parts.body_parts`'s) and trunk."""
     parts = body_parts.body_parts(skeleton, min_part_m)
     stored = [b.get("role") for b in skeleton["bones"]]
-    carried = (np.array([r == body_parts.CARRIED for r in stored], bool) if all(stored)
-               else parts.carried.copy())
-    return carried, parts.trunk.copy()
+    roles = stored if all(stored) else parts.roles()
+    return np.array([r == body_parts.CARRIED for r in roles], bool), parts.trunk.copy()
 
 
 def plan_creature(skeleton: Mapping[str, Any], physics: Mapping[str, Any] | None = None) -> Plan:
