@@ -14,7 +14,7 @@ The pose signal
 
 Score (per seed; the seed with the highest wins)
     ``score = distance ** weight_distance * rhythm ** weight_periodicity
-    * pose ** weight_pose`` where ``rhythm = periodicity_floor + (1 - periodicity_floor) *
+    * pose ** weight_pose * lasted`` where ``rhythm = periodicity_floor + (1 - periodicity_floor) *
     periodicity`` (so a motion with no period still ranks by its distance and pose, at
     ``periodicity_floor`` of a perfectly periodic one's score) and
 
@@ -26,6 +26,8 @@ Score (per seed; the seed with the highest wins)
       the transient, at lags between ``min_period_s`` and ``max_period_s``; 0 when the
       autocorrelation has no peak there or the body is at rest (RMS motion under
       ``min_motion_rad``);
+    * ``lasted`` in (0, 1]: the share of the replay before its early end (1 if it completed),
+      as the fitness scales an early-ended run, so a dive that falls at once does not beat a walk;
     * ``pose`` in (0, 1]: the fitness's pose factor ``exp(-k D)`` over the whole replay:
       ``D`` the mean over frames of |root turn| + the mean |joint angle| (rad), ``k`` the
       evolution's ``pose_weight``.
@@ -394,8 +396,8 @@ class SeedMotion:
     ``fitness`` the evolution's best fitness (m); ``distance_m`` the replay's signed
     centre-of-mass displacement to its end or early end (m); ``body_lengths`` its absolute
     value over the body length; ``cause``/``end_time_s`` how and when the run ended (the
-    replay stops there); ``replay`` the dict from ``creature.replay``;
-    ``root`` the root bone's index.
+    replay stops there) and ``lasted`` the share of the replay's time before that end;
+    ``replay`` the dict from ``creature.replay``; ``root`` the root bone's index.
     """
 
     seed: int
@@ -410,6 +412,7 @@ class SeedMotion:
     replay: dict
     root: int
     score: float = 0.0
+    lasted: float = 1.0
 
     @property
     def exploit(self) -> bool:
@@ -458,6 +461,7 @@ def analyse_seed(skeleton: Mapping[str, Any], genome: Mapping[str, Any], setting
         loop=loop,
         replay=replay,
         root=plan.root,
+        lasted=float(replay["end_time"]) / seconds if seconds > 0 else 1.0,
     )
 
 
@@ -473,18 +477,19 @@ def scored_span_loop(pose: np.ndarray) -> Loop:
                 motion_rad=float(np.sqrt(np.mean(tail * tail))), at_rest=False)
 
 
-def seed_score(body_lengths: float, periodicity: float, pose: float, settings: MotionSettings) -> float:
-    """``body_lengths ** w_d * rhythm ** w_p * pose ** w_c`` (see the module docstring)."""
+def seed_score(body_lengths: float, periodicity: float, pose: float, settings: MotionSettings,
+               lasted: float = 1.0) -> float:
+    """``body_lengths ** w_d * rhythm ** w_p * pose ** w_c * lasted`` (see the module docstring)."""
     floor = settings.periodicity_floor
     rhythm = floor + (1.0 - floor) * min(max(periodicity, 0.0), 1.0)
     return (max(body_lengths, 0.0) ** settings.weight_distance * rhythm ** settings.weight_periodicity
-            * max(pose, 0.0) ** settings.weight_pose)
+            * max(pose, 0.0) ** settings.weight_pose * min(max(lasted, 0.0), 1.0))
 
 
 def rank_seeds(seeds: Sequence[SeedMotion], settings: MotionSettings) -> list[SeedMotion]:
     """The seeds, scored, best first: no exploit end before any, then score, distance, seed number."""
     for s in seeds:
-        s.score = seed_score(s.body_lengths, s.periodicity, s.pose_consistency, settings)
+        s.score = seed_score(s.body_lengths, s.periodicity, s.pose_consistency, settings, s.lasted)
     return sorted(seeds, key=lambda s: (s.exploit, -s.score, -s.body_lengths, s.seed))
 
 
@@ -497,7 +502,8 @@ def score_formula(settings: MotionSettings) -> str:
             f"root turn and root height after the transient, at periods of {settings.min_period_s:g}-"
             f"{settings.max_period_s:g} s, in [0, 1] (0: no peak or at rest); pose: exp(-k D), the fitness's pose "
             f"factor over the replay (D: mean |root turn| + mean |joint angle| from the drawn pose, rad; k: the "
-            f"evolution's pose_weight); a seed whose run ended by an exploit rule ({', '.join(EXPLOIT_CAUSES)}) "
+            f"evolution's pose_weight); x lasted: the share of the run before an early end (as the fitness counts "
+            f"it, so a dive that falls at once does not beat a walk); a seed whose run ended by an exploit rule ({', '.join(EXPLOIT_CAUSES)}) "
             f"ranks after every seed that did not")
 
 

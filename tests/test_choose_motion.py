@@ -170,6 +170,17 @@ def test_seeds_whose_motions_never_repeat_still_rank_by_distance_and_pose():
     assert [s.seed for s in ranked] == [2, 1] and ranked[0].score > 0
 
 
+def test_a_dive_that_falls_at_once_does_not_beat_a_walk():
+    # Regression: a seed flipped after 1.8 s of a dive forward won on its distance, and its loop
+    # replayed the dive; the score now counts the share of the run it lasted, as the fitness does.
+    dive, walk = _seed(1, 8.0, 0.0, 0.8, "flip"), _seed(2, 2.0, 0.6, 0.8, "completed")
+    dive.lasted = 1.8 / 15.0
+    ranked = choose_motion.rank_seeds([dive, walk], MotionSettings())
+    assert [s.seed for s in ranked] == [2, 1]
+    assert ranked[1].score == pytest.approx(choose_motion.seed_score(8.0, 0.0, 0.8, MotionSettings()) * 0.12)
+    assert choose_motion.seed_score(8.0, 0.0, 0.8, MotionSettings()) > ranked[0].score, "farther, were it not cut short"
+
+
 def test_when_every_seed_is_an_exploit_the_best_of_them_is_used_and_said():
     ranked = choose_motion.rank_seeds([_seed(1, 1.0, 0.5, 0.5, "speed"), _seed(2, 2.0, 0.5, 0.5, "height")],
                                       MotionSettings())
