@@ -187,6 +187,10 @@ evolution:
   # Not in the paper: the top of the part drawn highest sinking below this share
   # of its drawn height ends the run as a crouch (0: off).
   min_stature_fraction: 0.0
+  # Not in the paper: with a clock, the fitness is scaled by rhythm_floor +
+  # (1 - rhythm_floor) x rhythm (how closely the pose repeats one clock period
+  # later); 1 leaves the paper's fitness.
+  rhythm_floor: 1.0
   touch_every: 4
   check_every: 15
   failure_score: 0.0

@@ -392,3 +392,30 @@ def test_a_body_that_is_one_chain_supports_on_its_whole_length():
     parts = body_parts.body_parts(doc)
     assert parts.one_chain and parts.carried.any(), "the gait measures' rule still sees the raised head"
     assert parts.roles() == ["support"] * 4
+
+
+def test_rhythm_is_one_for_a_pose_that_repeats_with_the_clock_and_zero_at_rest_or_for_noise():
+    steps, period, n_f = 600, 60, 3
+    t = np.arange(steps)
+    periodic = np.stack([np.sin(2 * np.pi * t / period + k) for k in range(n_f)], 1)
+    noise = np.random.default_rng(0).normal(size=(steps, n_f))
+
+    def totals(signal):
+        here, past = signal[period:], signal[:-period]
+        return np.concatenate([[len(here)], ((here - past) ** 2).sum(0), here.sum(0), (here ** 2).sum(0)])
+
+    rhythm = creature.rhythm_of(np.stack([totals(periodic), totals(noise), totals(np.zeros((steps, n_f))),
+                                          np.zeros(1 + 3 * n_f)]), n_f)
+    assert rhythm[0] == pytest.approx(1.0) and rhythm[1] < 0.1 and rhythm[2] == 0.0 and rhythm[3] == 0.0
+
+
+def test_the_rhythm_factor_scales_the_fitness_and_does_not_depend_on_the_batch():
+    plan = creature.plan_creature(skeleton("quadruped"))
+    clock = {"evolution": {"clock_hz": 1.0}}
+    rhythmic = {"evolution": {"clock_hz": 1.0, "rhythm_floor": 0.2}}
+    candidates = genomes(plan, 6, seed=2, settings=clock)
+    plain, scaled = creature.evaluate(plan, candidates, clock, 4.0), creature.evaluate(plan, candidates, rhythmic, 4.0)
+    ratio = scaled.fitness / np.where(plain.fitness > 0, plain.fitness, np.nan)
+    assert np.all((ratio[np.isfinite(ratio)] >= 0.2 - 1e-12) & (ratio[np.isfinite(ratio)] <= 1.0 + 1e-12))
+    alone = creature.evaluate(plan, candidates[4:5], rhythmic, 4.0)
+    assert alone.fitness[0] == scaled.fitness[4]

@@ -165,6 +165,7 @@ DEFAULT_EVOLUTION: dict[str, Any] = {
     "max_rise_heights": 1.0,
     "touch_height_fraction": 0.0,
     "min_stature_fraction": 0.0,
+    "rhythm_floor": 1.0,
     "touch_every": 4,
     "check_every": 15,
     "failure_score": 0.0,
@@ -648,6 +649,15 @@ def simulate(
     end_step = np.full(n, -1)
     end_com = np.zeros((n, 2))
     deviation_total = np.zeros((n, n_j + 1))
+    # Rhythm (with a clock): how closely the pose repeats one clock period later. Per individual:
+    # the summed squared repeat error, the number of steps counted, and each feature's sum and
+    # sum of squares (for its variance); a ring buffer holds the last period's features.
+    rhythm_floor = float(evolution["rhythm_floor"])
+    period_steps = int(round(float(physics["steps_per_second"]) / clock)) if clock > 0 else 0
+    use_rhythm = period_steps > 0 and rhythm_floor < 1.0 and n_j > 0
+    n_f = n_j + 1
+    warm_steps = max(period_steps, int(round(float(physics["steps_per_second"]))))
+    rhythm_total = np.zeros((n, 1 + 3 * n_f))
 
     # State of the individuals being stepped (rows follow `ids`; `age` is each one's step).
     # The network's inputs are computed in place, in their columns of `inputs` (features,
@@ -660,6 +670,8 @@ def simulate(
     prev_angles, prev_x, prev_y = np.zeros((0, n_b)), np.zeros(0), np.zeros(0)
     direction, extreme, changes = np.zeros((0, n_j)), np.zeros((0, n_j)), np.zeros((0, n_j))
     deviation = np.zeros((0, n_j + 1))
+    rhythm = np.zeros((0, 1 + 3 * n_f))
+    history = np.zeros((0, max(period_steps, 1) if use_rhythm else 1, n_f))
     w1, w2 = all_w1[:0], all_w2[:0]
     inputs = np.ones((0, layout.n_inputs + 1))
     hidden = np.ones((0, layout.n_hidden + 1))
@@ -752,6 +764,20 @@ def simulate(
                 deviation += absolute
             else:
                 deviation[:, 0] += np.abs(_wrap(features[:, 0])) * scored
+            if use_rhythm:
+                slot = age % period_steps
+                rows_all = np.arange(m)
+                counted = (age >= warm_steps) & scored
+                if counted.any():
+                    past = history[rows_all, slot]
+                    here = features[counted]
+                    # Elementwise only (no sum across features, whose rounding could depend on the
+                    # batch), like the pose deviation: combined per individual at the end.
+                    rhythm[counted, 0] += 1.0
+                    rhythm[counted, 1:1 + n_f] += (here - past[counted]) ** 2
+                    rhythm[counted, 1 + n_f:1 + 2 * n_f] += here
+                    rhythm[counted, 1 + 2 * n_f:] += here * here
+                history[rows_all, slot] = features
 
             vx, vy = inputs[:, c_vx], inputs[:, c_vy]
             np.multiply(vx, vx, out=speed2)
@@ -797,6 +823,7 @@ def simulate(
                 end_step[who] = age[rows]
                 end_com[who] = _centres_of_mass(builts, who, masses)
                 deviation_total[who] = deviation[rows]
+                rhythm_total[who] = rhythm[rows]
                 scored[rows] = False
                 all_scored = False
             if done.any():
@@ -805,15 +832,16 @@ def simulate(
                 end_step[who] = n_steps
                 end_com[who] = _centres_of_mass(builts, who, masses)
                 deviation_total[who] = deviation[rows]
+                rhythm_total[who] = rhythm[rows]
             leaving = done | ~scored if stop_on_early_end else done
             if leaving.any():
                 keep = ~leaving
                 for i in ids[leaving]:
                     builts[i] = None  # free the world
-                (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes, deviation, w1, w2,
-                 inputs, hidden, motor_out) = (
+                (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes, deviation, rhythm,
+                 history, w1, w2, inputs, hidden, motor_out) = (
                     a[keep] for a in (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes,
-                                      deviation, w1, w2, inputs, hidden, motor_out))
+                                      deviation, rhythm, history, w1, w2, inputs, hidden, motor_out))
                 all_scored = bool(scored.all())
                 m = len(ids)
                 worlds, bodies, roots, joints = flat_lists()
@@ -851,6 +879,8 @@ def simulate(
                 prev_x, prev_y = np.concatenate([prev_x, new_x]), np.concatenate([prev_y, new_y])
                 direction, extreme, changes = (np.concatenate([a, zeros]) for a in (direction, extreme, changes))
                 deviation = np.concatenate([deviation, np.zeros((c, n_j + 1))])
+                rhythm = np.concatenate([rhythm, np.zeros((c, rhythm.shape[1]))])
+                history = np.concatenate([history, np.zeros((c,) + history.shape[1:])])
                 w1, w2 = np.concatenate([w1, all_w1[new]]), np.concatenate([w2, all_w2[new]])
                 inputs = np.concatenate([inputs, new_inputs])
                 hidden = np.concatenate([hidden, np.ones((c, hidden.shape[1]))])
@@ -901,12 +931,33 @@ def simulate(
     mean_dev = np.array([float(np.mean(row[:n_j])) if n_j else 0.0 for row in per_step]) + per_step[:, n_j]
     pose_factor = np.exp(-float(evolution["pose_weight"]) * mean_dev)
     fitness = np.abs(distance) * pose_factor
+    if use_rhythm:
+        fitness *= rhythm_floor + (1.0 - rhythm_floor) * rhythm_of(rhythm_total, n_f)
     partial = (cause == FLIP) | (cause == JITTER) | (cause == TOUCH) | (cause == CROUCH)
     fitness[partial] *= end_step[partial] / max(n_steps, 1)
     failed = (cause == SPEED) | (cause == HEIGHT)
     fitness[failed] = float(evolution["failure_score"])
     evaluation = Evaluation(fitness, distance, pose_factor, cause, end_step * dt, end_step.copy())
     return evaluation, recording
+
+
+def rhythm_of(totals: np.ndarray, n_features: int) -> np.ndarray:
+    """Rhythm in [0, 1] per individual from its summed repeat statistics (see :func:`simulate`).
+
+    ``1 - mean repeat error / (2 x total variance)``: 1 when the pose repeats exactly one clock
+    period later, about 0 for a motion unrelated to its past one period ago, and 0 at rest.
+    """
+    out = np.zeros(len(totals))
+    for i, row in enumerate(np.asarray(totals, float)):
+        count = row[0]
+        if count <= 0:
+            continue
+        sums, squares = row[1 + n_features:1 + 2 * n_features], row[1 + 2 * n_features:]
+        variance = math.fsum(max(q / count - (s / count) ** 2, 0.0) for s, q in zip(sums, squares))
+        error = math.fsum(row[1:1 + n_features]) / count
+        if variance > 1e-8:
+            out[i] = min(max(1.0 - error / (2.0 * variance), 0.0), 1.0)
+    return out
 
 
 def _centres_of_mass(builts: list[Built], members, masses: np.ndarray) -> np.ndarray:

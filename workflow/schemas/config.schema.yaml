@@ -506,6 +506,18 @@ properties:
           drawn height ends the run as a crouch: the body squats or sits instead of standing
           tall. Checked with the touch rule; 0 turns it off; not for a one-bone blob.
         default: 0.0
+      rhythm_floor:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: >
+          With a clock (clock_hz > 0), the fitness is multiplied by rhythm_floor + (1 -
+          rhythm_floor) x rhythm, where rhythm in [0, 1] is 1 - (mean squared change of the joint
+          angles and root turn over one clock period) / (twice their variance), counted after the
+          first second: 1 for a gait that repeats with the clock, 0 for a motion unrelated to
+          itself one period later or at rest. Not in the paper (a walk has a rhythm; distance alone
+          does not ask for one); 1 leaves the paper's fitness.
+        default: 1.0
       touch_every:
         type: integer
         minimum: 1
