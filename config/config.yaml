@@ -151,6 +151,11 @@ physics:
   # so the body keeps its drawn shape while the limbs move.
   trunk_joint_range_rad: 0.5
   motor_max_speed_rad_s: 2.0
+  # The network's outputs: desired joint speeds (speed, the paper's), or target
+  # joint angles that each motor turns towards at angle_gain_per_s x the angle
+  # still to go (angle, not in the paper).
+  motor_control: speed
+  angle_gain_per_s: 10.0
   motor_torque: 1.0
   # A one-bone blob rolls on a virtual motor of this gain.
   blob_gain: 5.0

@@ -419,3 +419,23 @@ def test_the_rhythm_factor_scales_the_fitness_and_does_not_depend_on_the_batch()
     assert np.all((ratio[np.isfinite(ratio)] >= 0.2 - 1e-12) & (ratio[np.isfinite(ratio)] <= 1.0 + 1e-12))
     alone = creature.evaluate(plan, candidates[4:5], rhythmic, 4.0)
     assert alone.fitness[0] == scaled.fitness[4]
+
+
+def test_angle_control_turns_each_joint_towards_its_target():
+    plan = creature.plan_creature(skeleton("quadruped"))
+    settings = {"physics": {"motor_control": "angle", "angle_gain_per_s": 10.0},
+                "evolution": {**NO_RULES["evolution"]}}
+    layout = creature.network_layout(plan)
+    # Weights that make every output tanh(2) (a bias only): each joint's target is 0.96 of its span.
+    genome = np.zeros(layout.n_weights)
+    n1 = (layout.n_inputs + 1) * layout.n_hidden
+    w2 = genome[n1:].reshape(layout.n_hidden + 1, layout.n_outputs)
+    w2[-1] = 2.0
+    log = []
+    evaluation, rec = creature.simulate(plan, genome[None], settings, 3.0, record_every=60, command_log=log)
+    angles = rec["angles"][-1, 0]
+    joint = angles[plan.joint_child] - angles[plan.joint_parent] - (plan.angles[plan.joint_child]
+                                                                  - plan.angles[plan.joint_parent])
+    assert np.allclose(joint, np.tanh(2.0) * 0.5, atol=0.05), "every joint settles at its target"
+    first = log[0][2][0]
+    assert np.allclose(first, np.minimum(10.0 * np.tanh(2.0) * 0.5, 2.0)), "the speed is clipped at the motor's"

@@ -145,6 +145,8 @@ DEFAULT_PHYSICS: dict[str, Any] = {
     "joint_range_rad": 0.5,
     "trunk_joint_range_rad": 0.5,
     "motor_max_speed_rad_s": 2.0,
+    "motor_control": "speed",
+    "angle_gain_per_s": 10.0,
     "motor_torque": 1.0,
     "blob_gain": 5.0,
 }
@@ -601,6 +603,10 @@ def simulate(
     hysteresis = float(evolution["direction_hysteresis_rad"])
     decay = math.exp(-dt / 1.0)
     motor_speed = float(physics["motor_max_speed_rad_s"])
+    angle_control = physics["motor_control"] == "angle" and n_j > 0
+    angle_gain = float(physics["angle_gain_per_s"])
+    spans = np.where(plan.trunk[plan.joint_child], float(physics["trunk_joint_range_rad"]),
+                     float(physics["joint_range_rad"])) if n_j else np.zeros(0)
     # Touch: a carried part (trunk, head, raised arm) comes within this height of the ground. Parts
     # that touch it as drawn (a bug's belly, a snake) are exempt: the rule is for getting down.
     touch_height = float(evolution["touch_height_fraction"]) * plan.height_m
@@ -908,7 +914,15 @@ def simulate(
                 inputs[:, n_j + 6] = [math.cos(p) for p in phases]
             np.tanh(np.matmul(inputs[:, None, :], w1)[:, 0], out=hidden[:, :-1])
             out = np.tanh(np.matmul(hidden[:, None, :], w2)[:, 0])
-            out *= motor_speed
+            if angle_control:
+                # The outputs are target joint angles (a share of each joint's span); the motor
+                # turns towards the target, at up to its maximum speed.
+                out *= spans
+                out -= inputs[:, :n_j]
+                out *= angle_gain
+                np.clip(out, -motor_speed, motor_speed, out=out)
+            else:
+                out *= motor_speed
             if control is None:
                 motor_out = out
             else:

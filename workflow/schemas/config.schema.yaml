@@ -411,6 +411,19 @@ properties:
         exclusiveMinimum: 0
         description: Motor speed at full controller output, in rad/s.
         default: 2.0
+      motor_control:
+        enum: [speed, angle]
+        description: >
+          What the network's outputs mean. speed (the paper's): desired joint speeds, times
+          motor_max_speed_rad_s. angle (not in the paper): target joint angles, as a share of the
+          joint's span, that each motor turns towards at angle_gain_per_s x the angle still to go,
+          up to motor_max_speed_rad_s (an output of 0 holds the drawn pose).
+        default: speed
+      angle_gain_per_s:
+        type: number
+        exclusiveMinimum: 0
+        description: With motor_control angle, the motor's speed per radian still to go (1/s).
+        default: 10.0
       motor_torque:
         type: number
         exclusiveMinimum: 0
