@@ -149,12 +149,12 @@ physics:
   joint_range_rad: 0.5
   # Joints inside the trunk (bones on no limb; not in the paper) get their own span,
   # so the body keeps its drawn shape while the limbs move.
-  trunk_joint_range_rad: 0.5
-  motor_max_speed_rad_s: 2.0
+  trunk_joint_range_rad: 0.1
+  motor_max_speed_rad_s: 3.0
   # The network's outputs: desired joint speeds (speed, the paper's), or target
   # joint angles that each motor turns towards at angle_gain_per_s x the angle
   # still to go (angle, not in the paper).
-  motor_control: speed
+  motor_control: angle
   angle_gain_per_s: 10.0
   motor_torque: 1.0
   # A one-bone blob rolls on a virtual motor of this gain.
@@ -171,7 +171,7 @@ evolution:
   seconds: 15.0
   control_every: 1
   # Extra clock input (Hz); 0 keeps the paper's network.
-  clock_hz: 0.0
+  clock_hz: 1.0
   # Fitness = |horizontal distance| x exp(-pose_weight x D), D the mean pose
   # deviation (root turn + mean joint angle, radians) over the run.
   pose_weight: 0.5
@@ -188,10 +188,10 @@ evolution:
   # Not in the paper (BipedalWalker's rule): a carried part (trunk, head, raised
   # arms: skeleton.json's roles) within this fraction of the height of the ground
   # ends the run as a touch, scored like a flip; checked every touch_every steps.
-  touch_height_fraction: 0.0
+  touch_height_fraction: 0.02
   # Not in the paper: the top of the part drawn highest sinking below this share
   # of its drawn height ends the run as a crouch (0: off).
-  min_stature_fraction: 0.0
+  min_stature_fraction: 0.75
   # Not in the paper: with a clock, the fitness is scaled by rhythm_floor +
   # (1 - rhythm_floor) x rhythm (how closely the pose repeats one clock period
   # later); 1 leaves the paper's fitness.

@@ -405,12 +405,12 @@ properties:
         description: >
           Joint limit each way (radians) of a joint inside the trunk (its child bone on no limb,
           skeleton.json's kind "trunk"), so the body keeps its drawn shape while the limbs move.
-        default: 0.5
+        default: 0.1
       motor_max_speed_rad_s:
         type: number
         exclusiveMinimum: 0
         description: Motor speed at full controller output, in rad/s.
-        default: 2.0
+        default: 3.0
       motor_control:
         enum: [speed, angle]
         description: >
@@ -418,7 +418,7 @@ properties:
           motor_max_speed_rad_s. angle (not in the paper): target joint angles, as a share of the
           joint's span, that each motor turns towards at angle_gain_per_s x the angle still to go,
           up to motor_max_speed_rad_s (an output of 0 holds the drawn pose).
-        default: speed
+        default: angle
       angle_gain_per_s:
         type: number
         exclusiveMinimum: 0
@@ -468,7 +468,7 @@ properties:
         type: number
         minimum: 0
         description: Frequency of an extra clock input (sin, cos), in Hz; 0 turns it off, as in the paper.
-        default: 0.0
+        default: 1.0
       pose_weight:
         type: number
         minimum: 0
@@ -509,7 +509,7 @@ properties:
           the ground ends the run as a touch: the body crawls, sits or lies instead of walking
           (BipedalWalker's rule, where the hull touching the ground ends the episode). Parts that
           touch the ground as drawn are exempt; 0 turns the rule off.
-        default: 0.0
+        default: 0.02
       min_stature_fraction:
         type: number
         minimum: 0
@@ -518,7 +518,7 @@ properties:
           The top of the part drawn highest (a head, ears) sinking below this fraction of its
           drawn height ends the run as a crouch: the body squats or sits instead of standing
           tall. Checked with the touch rule; 0 turns it off; not for a one-bone blob.
-        default: 0.0
+        default: 0.75
       rhythm_floor:
         type: number
         minimum: 0
