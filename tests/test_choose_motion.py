@@ -217,8 +217,10 @@ def test_replay_frame_zero_is_the_drawn_pose_standing_on_the_ground(kind, fps):
 @pytest.mark.parametrize("kind", ["quadruped", "twelve"])
 def test_a_real_creature_whose_motors_hold_still_comes_to_rest_and_still_gets_a_loop(kind):
     skeleton = creature.example_skeleton(kind)
-    settings = creature.full_settings({"evolution": {"seconds": 5.0}})
-    layout = creature.network_layout(creature.plan_creature(skeleton))
+    # The paper's speed control: zero outputs hold every joint still.
+    settings = creature.full_settings({"physics": {"motor_control": "speed"},
+                                       "evolution": {"seconds": 5.0, "clock_hz": 0.0}})
+    layout = creature.network_layout(creature.plan_creature(skeleton), settings["evolution"])
     genome = {"weights": np.zeros(layout.n_weights), "settings": settings, "seed": np.int64(4),
               "best_fitness": np.zeros(1)}
     seed = choose_motion.analyse_seed(skeleton, genome, MotionSettings())

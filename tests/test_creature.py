@@ -10,7 +10,11 @@ from doodlewalk.artifacts import check_skeleton_tree, validate
 
 KINDS = ("stick", "quadruped", "twelve", "blob")
 NO_RULES = {"evolution": {"max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9,
-                          "flip_limit_rad": 1e9, "max_rise_heights": 1e9}}
+                          "flip_limit_rad": 1e9, "max_rise_heights": 1e9, "touch_height_fraction": 0.0,
+                          "min_stature_fraction": 0.0}}
+# The paper's controller: desired joint speeds, no clock, one joint span, no posture rules.
+PAPER = {"physics": {"motor_control": "speed", "motor_max_speed_rad_s": 2.0, "trunk_joint_range_rad": 0.5},
+         "evolution": {"clock_hz": 0.0, "touch_height_fraction": 0.0, "min_stature_fraction": 0.0}}
 
 
 def skeleton(kind):
@@ -68,10 +72,10 @@ def test_unknown_setting_is_named():
 
 def test_network_shapes_and_range():
     plan = creature.plan_creature(skeleton("twelve"))
-    layout = creature.network_layout(plan)
+    layout = creature.network_layout(plan, {"clock_hz": 0.0})
     assert (layout.n_inputs, layout.n_hidden, layout.n_outputs) == (11 + 5, 11, 11)
     assert creature.network_layout(plan, {"clock_hz": 1.0}).n_inputs == 18
-    w1, w2 = creature.unpack_genomes(genomes(plan, 4), layout)
+    w1, w2 = creature.unpack_genomes(genomes(plan, 4, settings={"evolution": {"clock_hz": 0.0}}), layout)
     x = np.hstack([np.random.default_rng(1).normal(size=(4, layout.n_inputs)), np.ones((4, 1))])
     out = np.tanh(np.matmul(x[:, None], w1)[:, 0])
     assert out.shape == (4, 11)
@@ -80,10 +84,10 @@ def test_network_shapes_and_range():
 
 
 def test_body_without_driving_comes_to_rest():
-    """Zero weights: every motor holds its joint still (speed 0), so the body settles."""
-    plan = creature.plan_creature(skeleton("quadruped"))
-    still = np.zeros((1, creature.network_layout(plan).n_weights))
-    evaluation, rec = creature.simulate(plan, still, None, 3.0, record_every=6)
+    """Zero weights with the paper's speed control: every motor holds its joint still, the body settles."""
+    plan = creature.plan_creature(skeleton("quadruped"), PAPER["physics"])
+    still = np.zeros((1, creature.network_layout(plan, PAPER["evolution"]).n_weights))
+    evaluation, rec = creature.simulate(plan, still, PAPER, 3.0, record_every=6)
     assert creature.CAUSES[evaluation.cause[0]] == "completed"
     last = rec["positions"][-3:, 0]
     assert np.abs(np.diff(last, axis=0)).max() < 1e-4  # metres per 0.1 s: at rest
@@ -138,13 +142,14 @@ def test_jitter_ends_the_run():
 
 
 def test_a_joint_resting_at_its_limit_is_not_jitter():
-    plan = creature.plan_creature(skeleton("quadruped"))
-    layout = creature.network_layout(plan)
+    plan = creature.plan_creature(skeleton("quadruped"), PAPER["physics"])
+    layout = creature.network_layout(plan, PAPER["evolution"])
     w1, w2 = creature.unpack_genomes(np.zeros((1, layout.n_weights)), layout)
     w1[0, -1, :] = 5.0  # hidden bias saturates: every joint pushes one way all the time
     w2[0, :-1, :] = np.eye(layout.n_hidden)
     genome = np.concatenate([w1.ravel(), w2.ravel()])[None]
-    settings = {"evolution": {**NO_RULES["evolution"], "max_direction_changes_per_s": 3.0}}
+    settings = {"physics": PAPER["physics"],
+                "evolution": {**PAPER["evolution"], **NO_RULES["evolution"], "max_direction_changes_per_s": 3.0}}
     evaluation = creature.evaluate(plan, genome, settings, 3.0)
     assert creature.CAUSES[evaluation.cause[0]] == "completed"
 
@@ -423,7 +428,7 @@ def test_the_rhythm_factor_scales_the_fitness_and_does_not_depend_on_the_batch()
 
 def test_angle_control_turns_each_joint_towards_its_target():
     plan = creature.plan_creature(skeleton("quadruped"))
-    settings = {"physics": {"motor_control": "angle", "angle_gain_per_s": 10.0},
+    settings = {"physics": {"motor_control": "angle", "angle_gain_per_s": 10.0, "motor_max_speed_rad_s": 2.0},
                 "evolution": {**NO_RULES["evolution"]}}
     layout = creature.network_layout(plan)
     # Weights that make every output tanh(2) (a bias only): each joint's target is 0.96 of its span.
