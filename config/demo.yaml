@@ -5,6 +5,6 @@ drawings: study/drawings
 select: [02_person_marker, 14_quadruped_crayon, 20_blob_limbs_marker, 39_bug8_crayon]
 seeds: [1, 2]
 evolution:
-  population: 40
-  generations: 10
+  population: 50
+  generations: 20
   seconds: 10.0

@@ -431,7 +431,7 @@ def check_fps(fps: float, steps_per_second: float, source: Any = "motion.fps") -
 def analyse_seed(skeleton: Mapping[str, Any], genome: Mapping[str, Any], settings: MotionSettings,
                  source: Any = "genome") -> SeedMotion:
     """Replay one genome (with the settings it was evolved with) and measure its motion."""
-    evolved = creature.full_settings(genome["settings"])
+    evolved = creature.stored_settings(genome["settings"])
     check_fps(settings.fps, evolved["physics"]["steps_per_second"], source)
     seconds = float(evolved["evolution"]["seconds"] if settings.seconds is None else settings.seconds)
     plan = creature.plan_creature(skeleton, evolved["physics"])

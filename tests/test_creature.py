@@ -1,5 +1,6 @@
 """Tests of doodlewalk.creature: geometry, controller, batched simulation, fitness and early ends."""
 
+import json
 import math
 
 import numpy as np
@@ -444,3 +445,17 @@ def test_angle_control_turns_each_joint_towards_its_target():
     assert np.allclose(joint, np.tanh(2.0) * 0.5, atol=0.05), "every joint settles at its target"
     first = log[0][2][0]
     assert np.allclose(first, np.minimum(10.0 * np.tanh(2.0) * 0.5, 2.0)), "the speed is clipped at the motor's"
+
+
+def test_a_genome_stored_before_a_setting_existed_replays_as_it_was_evolved():
+    # Regression: genomes written before motor_control, the trunk span and the posture rules
+    # existed were replayed with today's defaults (target angles, a clock of rules they never met).
+    old = {"physics": {"joint_range_rad": 0.4, "motor_max_speed_rad_s": 2.0}, "evolution": {"clock_hz": 0.0}}
+    settings = creature.stored_settings(json.dumps(old))
+    assert settings["physics"]["motor_control"] == "speed"
+    assert settings["physics"]["trunk_joint_range_rad"] == 0.4
+    assert settings["evolution"]["touch_height_fraction"] == 0.0
+    assert settings["evolution"]["min_stature_fraction"] == 0.0 and settings["evolution"]["rhythm_floor"] == 1.0
+    # A genome that stores them keeps its own values.
+    new = creature.full_settings(None)
+    assert creature.stored_settings(creature.settings_json(new)) == new

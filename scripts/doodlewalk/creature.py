@@ -201,6 +201,33 @@ def evolution_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]
     return _fill(DEFAULT_EVOLUTION, given, "evolution")
 
 
+# Settings added after genomes were first written, with the values that give the behaviour from
+# before they existed: a genome stored without them replays as it was evolved.
+BEFORE_ADDED: dict[str, dict[str, Any]] = {
+    "physics": {"trunk_joint_range_rad": None, "motor_control": "speed", "angle_gain_per_s": 10.0},
+    "evolution": {"touch_height_fraction": 0.0, "min_stature_fraction": 0.0, "rhythm_floor": 1.0,
+                  "touch_every": 4},
+}
+
+
+def stored_settings(stored: Mapping[str, Any] | str | np.ndarray) -> dict[str, dict[str, Any]]:
+    """The full settings a genome was evolved with, from its stored JSON: a key it lacks because
+    it was added later takes the value that behaves as before it existed (the trunk's span is
+    then the joints' span), not today's default."""
+    if isinstance(stored, (str, np.ndarray)):
+        stored = json.loads(str(stored))
+    stored = {section: dict(values) for section, values in dict(stored or {}).items()}
+    for section, added in BEFORE_ADDED.items():
+        values = stored.setdefault(section, {})
+        for key, value in added.items():
+            if key not in values:
+                values[key] = value
+    physics = stored["physics"]
+    if physics["trunk_joint_range_rad"] is None:
+        physics["trunk_joint_range_rad"] = physics.get("joint_range_rad", DEFAULT_PHYSICS["joint_range_rad"])
+    return full_settings(stored)
+
+
 def full_settings(settings: Mapping[str, Any] | None = None) -> dict[str, dict[str, Any]]:
     """``{"physics": ..., "evolution": ...}`` with defaults filled in (also from a genome file's JSON string)."""
     if isinstance(settings, (str, np.ndarray)):
