@@ -94,8 +94,12 @@ def read_obj(path: Path) -> dict:
 
 def motion_document(skeleton: dict, seed: int = 0, seconds: float = 4.0, fps: float = 30.0,
                     loop: tuple[int, int] = (30, 90), genome_scale: float = 1.0) -> dict:
-    """A ``doodlewalk.motion/1`` document: the replay of a random genome, with the given loop frames."""
-    settings = creature.full_settings({})
+    """A ``doodlewalk.motion/1`` document: the replay of a random genome, with the given loop frames.
+
+    The early-end rules are off, so the replay (which stops at a run's end) lasts ``seconds``."""
+    settings = creature.full_settings({"evolution": {
+        "touch_height_fraction": 0.0, "min_stature_fraction": 0.0, "flip_limit_rad": 1e9,
+        "max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9, "max_rise_heights": 1e9}})
     plan = creature.plan_creature(skeleton, settings["physics"])
     layout = creature.network_layout(plan, settings["evolution"])
     genome = np.random.default_rng(seed).normal(0.0, genome_scale, layout.n_weights)
