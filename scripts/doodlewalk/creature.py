@@ -638,16 +638,15 @@ def simulate(
     # that touch it as drawn (a bug's belly, a snake) are exempt: the rule is for getting down.
     touch_height = float(evolution["touch_height_fraction"]) * plan.height_m
     touch_every = max(int(evolution["touch_every"]), 1)
+    reach0, _ = body_parts.part_extents(plan.lengths, plan.widths / 2, plan.angles)  # as drawn
     touch_parts = np.zeros(0, dtype=int)
     if touch_height > 0 and not plan.is_blob:
-        reach0, _ = body_parts.part_extents(plan.lengths, plan.widths / 2, plan.angles)
         low0 = plan.centres[:, 1] - reach0 - _POLYGON_RADIUS
         touch_parts = np.flatnonzero(plan.carried & (low0 > touch_height))
     touch_lengths, touch_half_widths = plan.lengths[touch_parts], plan.widths[touch_parts] / 2
     touch_floor = touch_height + _POLYGON_RADIUS
     # Stature: the part drawn highest must keep its top above a share of its drawn height.
     min_stature = 0.0 if plan.is_blob else float(evolution["min_stature_fraction"])
-    reach0, _ = body_parts.part_extents(plan.lengths, plan.widths / 2, plan.angles)
     top_part = int(np.argmax(plan.centres[:, 1] + reach0))
     min_top = min_stature * float(plan.centres[top_part, 1] + reach0[top_part])
     posture_parts = np.union1d(touch_parts, [top_part] if min_stature > 0 else [])
