@@ -43,14 +43,18 @@ Blob
     not apply to a blob (rolling is its way of walking); the pose term uses its root angle
     wrapped to [-pi, pi].
 
-Controller (as in the paper)
+Controller (the paper's network)
     A feed-forward network evaluated every ``control_every`` physics steps (1: every step).
     Inputs: every joint angle relative to the drawn pose (rad), the root bone's angle
     relative to its start (rad), its height above its start (m), its velocity (vx, vy in m/s)
-    and angular velocity (rad/s), optionally a clock (sin, cos of 2 pi ``clock_hz`` t, off by
-    default), and a constant 1 (bias). One hidden tanh layer as wide as the output. Outputs:
-    tanh, times ``motor_max_speed_rad_s``: the desired joint speeds. Velocities are finite
-    differences of positions between steps (exact for Box2D's symplectic Euler positions,
+    and angular velocity (rad/s), a clock (sin, cos of 2 pi ``clock_hz`` t; 1 Hz by default,
+    0 for the paper's network without it), and a constant 1 (bias). One hidden tanh layer as wide as the output. Outputs:
+    tanh, times ``motor_max_speed_rad_s``: the desired joint speeds (``motor_control: speed``, the
+    paper's); or, with ``motor_control: angle`` (the default), target joint angles as a share of
+    each joint's span, which the motor turns towards at ``angle_gain_per_s`` x the angle still to
+    go, up to ``motor_max_speed_rad_s``. Joints whose child is on the trunk (no limb, see
+    :mod:`doodlewalk.body_parts`) get ``trunk_joint_range_rad``, not ``joint_range_rad``.
+    Velocities are finite differences of positions between steps (exact for Box2D's symplectic Euler positions,
     and they save Python calls into Box2D).
 
 Fitness (metres)
@@ -78,6 +82,12 @@ Early ends (checked after every step)
       so that a 3 cm part turning at 60 rad/s (its tip at 1 m/s) is motion, not an exploit.
     * ``height``: the root rose more than ``max_rise_heights`` times the creature's drawn
       height above where it started.
+    * ``touch``: a carried part (trunk, head, raised arm) came within ``touch_height_fraction``
+      of the height of the ground (parts touching it as drawn are exempt); ``crouch``: the top of
+      the part drawn highest sank below ``min_stature_fraction`` of its drawn height. Both are
+      checked every ``touch_every`` steps on the parts' capsule shapes and score like a flip.
+    * With a clock and ``rhythm_floor`` < 1, the fitness is also scaled by ``rhythm_floor + (1 -
+      rhythm_floor) x rhythm`` (:func:`rhythm_of`).
     A ``jitter`` run scores like a ``flip`` (fitness at the end times the fraction of time it
     lasted): random first-generation networks chatter, and a score that grows with the time
     spent without chattering gives the evolution a way out. ``speed`` and ``height`` are
@@ -649,7 +659,8 @@ def simulate(
     min_stature = 0.0 if plan.is_blob else float(evolution["min_stature_fraction"])
     top_part = int(np.argmax(plan.centres[:, 1] + reach0))
     min_top = min_stature * float(plan.centres[top_part, 1] + reach0[top_part])
-    posture_parts = np.union1d(touch_parts, [top_part] if min_stature > 0 else [])
+    # Only these parts' positions are read for the posture rules (columns: touch parts, then the top).
+    posture_parts = np.concatenate([touch_parts, [top_part] if min_stature > 0 else []]).astype(int)
     if take is None:
         order = iter(range(n))
         take = lambda: next(order, None)  # noqa: E731
@@ -834,15 +845,17 @@ def simulate(
                 rows = np.arange(m) if aligned and k % touch_every == 0 else (
                     np.zeros(0, int) if aligned else np.flatnonzero(age % touch_every == 0))
                 if len(rows):
-                    heights = _body_positions(builts, ids[rows], n_b)[..., 1]
-                    if len(touch_parts):
+                    vectors = [_BODY_POSITION(builts[i].bodies[p]) for i in ids[rows] for p in posture_parts]
+                    heights = np.fromiter(map(_VEC_Y, vectors), float, len(vectors)).reshape(len(rows), -1)
+                    n_t = len(touch_parts)
+                    if n_t:
                         reach, _ = body_parts.part_extents(touch_lengths, touch_half_widths,
                                                            angles[rows][:, touch_parts])
-                        touched[rows] = ((heights[:, touch_parts] - reach) <= touch_floor).any(axis=1)
+                        touched[rows] = ((heights[:, :n_t] - reach) <= touch_floor).any(axis=1)
                     if min_stature > 0:
                         reach, _ = body_parts.part_extents(plan.lengths[top_part], plan.widths[top_part] / 2,
                                                            angles[rows][:, top_part])
-                        crouched[rows] = heights[:, top_part] + reach < min_top
+                        crouched[rows] = heights[:, n_t] + reach < min_top
             bad = fast | flipped | high | jittery | touched | crouched
             if not all_scored:
                 bad &= scored
