@@ -72,6 +72,17 @@ GALLERY_FILES = [
 ]
 
 
+# Characters finish one by one: every job of a drawing outranks every job of the
+# drawings after it (in the folder's order), so a full run's first character is done
+# within minutes, and the jobs of the next drawing fill a core the current one leaves idle.
+DRAWING_RANK = {name: rank for rank, name in enumerate(DRAWINGS)}
+
+
+def drawing_priority(wildcards):
+    """The scheduling priority of one drawing's jobs: the folder's first drawing highest."""
+    return len(DRAWING_RANK) - DRAWING_RANK.get(wildcards.drawing, len(DRAWING_RANK))
+
+
 def creature_settings(wildcards):
     """The physics and evolution sections, as the creature module takes them."""
     return {"physics": config["physics"], "evolution": config["evolution"]}

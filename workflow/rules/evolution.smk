@@ -11,10 +11,13 @@ rule evolve_controller:
         "logs/evolve_controller/{drawing}/seed{seed}.log",
     benchmark:
         "benchmarks/evolve_controller/{drawing}/seed{seed}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
-    threads: 2
-    # Measured: about 160 MB for two processes at population 8, 250 MB at 100.
+    # One process per evolution: on two cores, two evolutions side by side took 23.8 s
+    # in all, where the same two one after the other, each on two processes, took 31.8 s.
+    threads: 1
+    # Measured: about 130 MB for one process at population 100.
     resources:
         mem_mb=1000,
         runtime=30,
@@ -38,6 +41,7 @@ rule plot_fitness:
         "logs/plot_fitness/{drawing}.log",
     benchmark:
         "benchmarks/plot_fitness/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1

@@ -14,6 +14,7 @@ rule export_character:
         "logs/export_character/{drawing}.log",
     benchmark:
         "benchmarks/export_character/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1

@@ -11,6 +11,7 @@ checkpoint find_character:
         "logs/find_character/{drawing}.log",
     benchmark:
         "benchmarks/find_character/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1
@@ -35,6 +36,7 @@ rule extract_drawing:
         "logs/extract_drawing/{drawing}.log",
     benchmark:
         "benchmarks/extract_drawing/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1

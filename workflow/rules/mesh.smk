@@ -13,6 +13,7 @@ rule triangulate_drawing:
         "logs/triangulate_drawing/{drawing}.log",
     benchmark:
         "benchmarks/triangulate_drawing/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1

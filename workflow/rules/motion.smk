@@ -12,6 +12,7 @@ rule choose_motion:
         "logs/choose_motion/{drawing}.log",
     benchmark:
         "benchmarks/choose_motion/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1

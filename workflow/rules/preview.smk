@@ -12,6 +12,7 @@ rule render_preview:
         "logs/render_preview/{drawing}.log",
     benchmark:
         "benchmarks/render_preview/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1

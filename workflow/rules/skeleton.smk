@@ -13,6 +13,7 @@ rule skeletonize_drawing:
         "logs/skeletonize_drawing/{drawing}.log",
     benchmark:
         "benchmarks/skeletonize_drawing/{drawing}.tsv"
+    priority: drawing_priority
     conda:
         "../envs/doodlewalk.yaml"
     threads: 1
