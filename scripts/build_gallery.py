@@ -20,7 +20,8 @@ from urllib.parse import quote
 if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from doodlewalk.artifacts import ArtifactError, read_motion, write_bytes  # noqa: E402
+from doodlewalk.formats.files import ArtifactError, write_bytes  # noqa: E402
+from doodlewalk.formats import motion_json  # noqa: E402
 
 log = logging.getLogger("build_gallery")
 
@@ -193,7 +194,7 @@ def build_gallery(table_path: str | Path, page_path: str | Path) -> dict:
     for row in rows:
         motion_path = results / row["drawing"] / "motion.json"
         if row["status"] == "accepted" and motion_path.exists():
-            motions[row["drawing"]] = read_motion(motion_path)
+            motions[row["drawing"]] = motion_json.read(motion_path)
     write_bytes(page_path, gallery_html(rows, results, motions).encode("utf-8"))
     accepted = sum(r["status"] == "accepted" for r in rows)
     summary = {"accepted": accepted, "refused": len(rows) - accepted, "with_motion": len(motions)}

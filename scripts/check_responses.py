@@ -24,8 +24,8 @@ from typing import Any, Iterable, Sequence
 
 import jsonschema
 
-from doodlewalk.artifacts import ArtifactError, schema, write_json
-from doodlewalk.drawings import find_drawings
+from doodlewalk.formats.files import ArtifactError, schema, write_json
+from doodlewalk.workflow.drawings import find_drawings
 from doodlewalk.questionnaire import (COLUMNS, COMMENTS, DRAWING, LIKERT_KEYS, PARTICIPANT, QUESTIONS,
                                       REQUIRED_COLUMNS, RESPONSES_FORMAT, TIMESTAMP, split_emotions)
 

@@ -79,8 +79,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import evolve_controller  # noqa: E402
-from doodlewalk import artifacts, creature  # noqa: E402
+from doodlewalk import creature  # noqa: E402
+from doodlewalk.formats.files import ArtifactError  # noqa: E402
+from doodlewalk.formats import genome_npz, motion_json, skeleton_json  # noqa: E402
 from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("choose_motion")
@@ -561,7 +562,7 @@ def motion_document(drawing: str, seeds: Sequence[SeedMotion], settings: MotionS
     positions, root = replay["positions"], chosen.root
     period_frames = (loop.end - loop.start) / loop.cycles
     return {
-        "format": artifacts.MOTION_FORMAT,
+        "format": motion_json.FORMAT,
         "drawing": drawing,
         "chosen_seed": chosen.seed,
         "choice": {"score": score_formula(settings), "reason": choice_reason(ranked, fps)},
@@ -601,18 +602,15 @@ def motion_document(drawing: str, seeds: Sequence[SeedMotion], settings: MotionS
 def choose_file(skeleton_path: str | Path, genome_paths: Sequence[str | Path], motion_path: str | Path,
                 settings: MotionSettings, drawing: str | None = None) -> dict[str, Any]:
     """Read a skeleton and a drawing's genomes, choose and cut the motion, write motion.json."""
-    skeleton = artifacts.read_skeleton(skeleton_path)
+    skeleton = skeleton_json.read(skeleton_path)
     drawing = drawing or str(skeleton["drawing"])
     if not genome_paths:
         raise ValueError(f"{skeleton_path}: no genomes given for drawing {drawing}")
     seeds = []
     for path in genome_paths:
-        try:
-            genome = evolve_controller.read_genome(path)
-        except (OSError, ValueError, KeyError) as error:
-            raise artifacts.ArtifactError(f"{path}: not a readable genome file ({error})") from error
+        genome = genome_npz.read(path)
         if str(genome.get("drawing", drawing)) not in ("", drawing):
-            raise artifacts.ArtifactError(f"{path}: a genome of drawing {genome['drawing']!r}, not {drawing!r}")
+            raise ArtifactError(f"{path}: a genome of drawing {genome['drawing']!r}, not {drawing!r}")
         seed = analyse_seed(skeleton, genome, settings, path)
         log.info("seed %d (%s): %.2f body lengths, periodicity %.3f, pose %.3f, cause %s, loop %d..%d "
                  "(%d cycle(s), period %.1f frames, seam error %.4f rad)", seed.seed, path, seed.body_lengths,
@@ -622,7 +620,7 @@ def choose_file(skeleton_path: str | Path, genome_paths: Sequence[str | Path], m
     if len({s.seed for s in seeds}) != len(seeds):
         raise ValueError(f"{skeleton_path}: two genomes have the same seed")
     document = motion_document(drawing, seeds, settings)
-    artifacts.write_motion(motion_path, document)
+    motion_json.write(motion_path, document)
     log.info("chose %s", document["choice"]["reason"])
     return document
 

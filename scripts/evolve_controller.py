@@ -30,21 +30,20 @@ other inputs is ignored and replaced. It is deleted once the genome is written.
 
 import argparse
 import hashlib
-import io
 import json
 import math
 import multiprocessing
 import pickle
 import sys
 import time
-import zipfile
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
 from doodlewalk import creature
-from doodlewalk.artifacts import atomic_path, read_skeleton, remove_partial
+from doodlewalk.formats.files import atomic_path, remove_partial
+from doodlewalk.formats import genome_npz, skeleton_json
 
 # --------------------------------------------------------------------------------------
 # Optimizers: one ask/tell interface over whole populations
@@ -275,7 +274,7 @@ def checkpoint_key(skeleton: Mapping[str, Any], settings: Mapping[str, Any], see
 def save_checkpoint(path: str | Path, state: Mapping[str, Any]) -> None:
     """Write an evolution's state atomically (``state`` has :data:`CHECKPOINT_KEYS`; the optimizer as bytes)."""
     with atomic_path(path) as tmp:
-        tmp.write_bytes(npz_bytes(state, CHECKPOINT_KEYS))
+        tmp.write_bytes(genome_npz.npz_bytes(state, CHECKPOINT_KEYS))
 
 
 def load_checkpoint(path: str | Path, key: str, generations: int,
@@ -385,42 +384,6 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
     }
 
 
-GENOME_KEYS = ("weights", "layout", "settings", "drawing", "seed", "optimizer", "best_fitness", "mean_fitness",
-               "median_fitness", "early_ends", "early_end_causes", "creature_steps", "best_generation", "best_distance_m",
-               "body_length_m")
-
-
-def npz_bytes(arrays: Mapping[str, Any], keys: Sequence[str] = GENOME_KEYS) -> bytes:
-    """An NPZ file's bytes, deterministic: members in ``keys`` order, stored, fixed timestamps.
-
-    ``np.load`` reads it like any ``np.savez`` file (strings become unicode arrays, no pickle).
-    """
-    buffer = io.BytesIO()
-    with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_STORED) as archive:
-        for key in keys:
-            member = io.BytesIO()
-            np.lib.format.write_array(member, np.asarray(arrays[key]), allow_pickle=False)
-            info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-            info.external_attr = 0o644 << 16
-            archive.writestr(info, member.getvalue())
-    return buffer.getvalue()
-
-
-def write_genome(path: str | Path, genome: Mapping[str, Any]) -> None:
-    """Write the genome NPZ atomically and deterministically."""
-    with atomic_path(path) as tmp:
-        tmp.write_bytes(npz_bytes(genome))
-
-
-def read_genome(path: str | Path) -> dict[str, Any]:
-    """Read a genome NPZ into a dict (JSON members decoded: ``layout``, ``settings``)."""
-    with np.load(path, allow_pickle=False) as data:
-        out = {key: data[key] for key in data.files}
-    out["layout"] = json.loads(str(out["layout"]))
-    out["settings"] = json.loads(str(out["settings"]))
-    return out
-
-
 # --------------------------------------------------------------------------------------
 # Entry points
 # --------------------------------------------------------------------------------------
@@ -433,7 +396,7 @@ def evolve_file(skeleton_path: str | Path, genome_path: str | Path, settings: Ma
     With ``resume`` (the default) the evolution checkpoints beside the genome after every
     generation and resumes from a valid checkpoint there (see the module docstring).
     """
-    skeleton = read_skeleton(skeleton_path)
+    skeleton = skeleton_json.read(skeleton_path)
     # Appended, so a resumed job's log keeps the lines of the run that was killed.
     handle = open(log_path, "a", encoding="utf-8") if log_path else None
 
@@ -445,7 +408,7 @@ def evolve_file(skeleton_path: str | Path, genome_path: str | Path, settings: Ma
         log(f"evolving {skeleton_path} seed {seed} on {processes} process(es)")
         checkpoint = checkpoint_path(genome_path) if resume else None
         genome = evolve(skeleton, settings, seed, processes, log, checkpoint=checkpoint)
-        write_genome(genome_path, genome)
+        genome_npz.write(genome_path, genome)
         if checkpoint is not None:
             checkpoint.unlink(missing_ok=True)
             remove_partial(checkpoint)

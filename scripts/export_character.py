@@ -36,7 +36,8 @@ import pygltflib
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from doodlewalk import artifacts  # noqa: E402
+from doodlewalk.formats.files import ArtifactError, write_bytes  # noqa: E402
+from doodlewalk.formats import motion_json, skeleton_json  # noqa: E402
 from doodlewalk.skinning import SkinningSettings, skin_mesh  # noqa: E402
 from doodlewalk.skinning import settings_from as skinning_settings_from  # noqa: E402
 
@@ -92,49 +93,49 @@ def export_settings_from(given: Mapping[str, Any] | None) -> ExportSettings:
 def check_motion(motion: Mapping[str, Any], n_bones: int, source: str | Path) -> None:
     """Check what the export needs of motion.json; raise ArtifactError naming ``source``.
 
-    ``artifacts.read_motion`` validates the document against its schema; this checks what
+    ``motion_json.read`` validates the document against its schema; this checks what
     the export relies on: the frames match the skeleton's bones, the loop has two frames or
     more inside them.
     """
     missing = [k for k in ("format", "fps", "positions_m", "angles_rad", "loop", "origin_px",
                            "pixels_per_metre", "chosen_seed", "drawing") if k not in motion]
     if missing:
-        raise artifacts.ArtifactError(f"{source}: motion is missing {', '.join(missing)}")
+        raise ArtifactError(f"{source}: motion is missing {', '.join(missing)}")
     if motion["format"] != MOTION_FORMAT:
-        raise artifacts.ArtifactError(f"{source}: format {motion['format']!r} is not {MOTION_FORMAT}")
+        raise ArtifactError(f"{source}: format {motion['format']!r} is not {MOTION_FORMAT}")
     positions = np.asarray(motion["positions_m"], float)
     angles = np.asarray(motion["angles_rad"], float)
     if positions.ndim != 3 or positions.shape[1:] != (n_bones, 2) or angles.shape != positions.shape[:2]:
-        raise artifacts.ArtifactError(
+        raise ArtifactError(
             f"{source}: positions_m {positions.shape} / angles_rad {angles.shape} do not match the "
             f"skeleton's {n_bones} bones")
     if not (np.isfinite(positions).all() and np.isfinite(angles).all()):
-        raise artifacts.ArtifactError(f"{source}: positions_m or angles_rad hold non-finite values")
+        raise ArtifactError(f"{source}: positions_m or angles_rad hold non-finite values")
     loop = motion["loop"]
     start, end = int(loop["start_frame"]), int(loop["end_frame"])
     if not 0 <= start < end <= len(positions) or end - start < 2:
-        raise artifacts.ArtifactError(
+        raise ArtifactError(
             f"{source}: loop frames {start}..{end} do not fit {len(positions)} frames (need 2 or more)")
     if not float(motion["fps"]) > 0:
-        raise artifacts.ArtifactError(f"{source}: fps must be positive")
+        raise ArtifactError(f"{source}: fps must be positive")
 
 
 def check_mesh(mesh: Mapping[str, Any], sprite_size: tuple[int, int], source: str | Path) -> None:
     """Check the mesh arrays and that its texture is the sprite given."""
     vertices, uv, triangles = mesh["vertices_px"], mesh["uv"], mesh["triangles"]
     if len(vertices) < 3 or len(triangles) < 1 or uv.shape != vertices.shape:
-        raise artifacts.ArtifactError(f"{source}: a mesh needs vertices, matching texture coordinates and triangles")
+        raise ArtifactError(f"{source}: a mesh needs vertices, matching texture coordinates and triangles")
     if triangles.min() < 0 or triangles.max() >= len(vertices):
-        raise artifacts.ArtifactError(f"{source}: a triangle names a vertex that does not exist")
+        raise ArtifactError(f"{source}: a triangle names a vertex that does not exist")
     if tuple(int(s) for s in mesh["texture_size"]) != tuple(sprite_size):
-        raise artifacts.ArtifactError(
+        raise ArtifactError(
             f"{source}: texture size {tuple(mesh['texture_size'])} is not the sprite's {tuple(sprite_size)}")
 
 
 def png_size(data: bytes, source: str | Path) -> tuple[int, int]:
     """(width, height) of PNG bytes, from the IHDR chunk."""
     if data[:8] != b"\x89PNG\r\n\x1a\n" or data[12:16] != b"IHDR":
-        raise artifacts.ArtifactError(f"{source}: not a PNG file")
+        raise ArtifactError(f"{source}: not a PNG file")
     return struct.unpack(">II", data[16:24])
 
 
@@ -471,16 +472,16 @@ def export_character(mesh: Mapping[str, Any], skeleton: Mapping[str, Any], motio
 def export_files(mesh_path, skeleton_path, motion_path, sprite_path, output_path,
                  skinning: Mapping[str, Any] | None = None, export: Mapping[str, Any] | None = None) -> None:
     """Read the four inputs, write the GLB atomically."""
-    from doodlewalk import mesh_format
+    from doodlewalk.formats import mesh_obj
 
-    skeleton = artifacts.read_skeleton(skeleton_path)
-    motion = artifacts.read_motion(motion_path)
-    mesh = mesh_format.read_mesh(mesh_path)
+    skeleton = skeleton_json.read(skeleton_path)
+    motion = motion_json.read(motion_path)
+    mesh = mesh_obj.read(mesh_path)
     sprite_png = Path(sprite_path).read_bytes()
     data = export_character(
         mesh, skeleton, motion, sprite_png, skinning_settings_from(skinning), export_settings_from(export),
         sources={"mesh": str(mesh_path), "motion": str(motion_path), "sprite": str(sprite_path)})
-    artifacts.write_bytes(output_path, data)
+    write_bytes(output_path, data)
     LOG.info("%s: %d vertices, %d bones, %d loop frames, %d bytes", output_path, len(mesh["vertices_px"]),
              len(skeleton["bones"]), motion["loop"]["end_frame"] - motion["loop"]["start_frame"], len(data))
 

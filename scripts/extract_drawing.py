@@ -39,7 +39,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from doodlewalk import artifacts
+from doodlewalk.formats import character_json, mask_png
+from doodlewalk.formats.files import write_photo_png
 from doodlewalk.photo import Photo, PhotoError, PhotoLimits, open_photo
 
 log = logging.getLogger("extract_drawing")
@@ -806,9 +807,9 @@ def baseline_adaptive_floodfill(rgb: np.ndarray) -> np.ndarray:
 
 def write_outputs(result: dict, mask_path, sprite_path) -> None:
     """Write mask.png and sprite.png atomically."""
-    artifacts.write_mask(mask_path, result["mask"])
+    mask_png.write(mask_path, result["mask"])
     sprite = result["sprite"]
-    artifacts.write_photo_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA))
+    write_photo_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA))
 
 
 def find_character(photo_path, record_path, settings: ExtractionSettings) -> dict:
@@ -818,7 +819,7 @@ def find_character(photo_path, record_path, settings: ExtractionSettings) -> dic
     except (PhotoError, RefusedDrawing) as error:
         log.warning("refused: %s", error)
         record = refusal_record(photo_path, str(error), settings)
-    artifacts.write_json(record_path, record)
+    character_json.write(record_path, record)
     return record
 
 

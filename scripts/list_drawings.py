@@ -6,7 +6,8 @@ import logging
 import sys
 from pathlib import Path
 
-from doodlewalk import artifacts
+from doodlewalk.formats import character_json
+from doodlewalk.formats.files import write_bytes
 
 log = logging.getLogger("list_drawings")
 
@@ -23,8 +24,8 @@ def drawings_table(records: dict[str, dict]) -> str:
 
 def write_table(record_paths: list[str], table_path: str) -> dict[str, dict]:
     """Read the character.json files (named results/{drawing}/character.json) and write the table."""
-    records = {Path(p).parent.name: artifacts.read_json(p) for p in record_paths}
-    artifacts.write_bytes(table_path, drawings_table(records).encode("utf-8"))
+    records = {Path(p).parent.name: character_json.read(p) for p in record_paths}
+    write_bytes(table_path, drawings_table(records).encode("utf-8"))
     return records
 
 

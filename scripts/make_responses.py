@@ -29,8 +29,8 @@ from typing import Sequence
 
 import numpy as np
 
-from doodlewalk.artifacts import write_bytes
-from doodlewalk.drawings import find_drawings
+from doodlewalk.formats.files import write_bytes
+from doodlewalk.workflow.drawings import find_drawings
 from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, DRAWING, PARTICIPANT, QUESTIONS, SATISFACTION,
                                       TIMESTAMP)
 

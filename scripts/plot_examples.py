@@ -30,7 +30,8 @@ import numpy as np
 from PIL import Image, ImageOps, ImageSequence
 
 from doodlewalk import creature
-from doodlewalk.artifacts import ArtifactError, figure_png, read_json, read_mask, read_skeleton, write_bytes
+from doodlewalk.formats import character_json, mask_png, skeleton_json
+from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
 from doodlewalk.questionnaire import SATISFACTION, read_responses
 
 log = logging.getLogger("plot_examples")
@@ -357,12 +358,12 @@ def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | 
 
     ``paths`` has the keys photo, mask, record (character.json), sprite, skeleton, mesh, glb, preview.
     """
-    from doodlewalk.mesh_format import read_mesh
+    from doodlewalk.formats import mesh_obj
 
-    record = read_json(paths["record"])
+    record = character_json.read(paths["record"])
     if record.get("status") != "accepted":
         raise ArtifactError(f"{paths['record']}: the drawing was not accepted, it has no pipeline to show")
-    skeleton = read_skeleton(paths["skeleton"])
+    skeleton = skeleton_json.read(paths["skeleton"])
     skin = read_glb_skin(paths["glb"])
     if skin["bones"].size and skin["bones"].max() >= len(skeleton["bones"]):
         raise ArtifactError(f"{paths['glb']}: skins bone {int(skin['bones'].max())}, but {paths['skeleton']} has "
@@ -370,9 +371,9 @@ def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | 
     photo, photo_scale = read_photo(paths["photo"])
     figure = pipeline_png(
         drawing=str(skeleton.get("drawing", Path(paths["skeleton"]).parent.name)),
-        photo=photo, mask=read_mask(paths["mask"]), sprite=read_sprite(paths["sprite"]),
+        photo=photo, mask=mask_png.read(paths["mask"]), sprite=read_sprite(paths["sprite"]),
         sprite_box=record["sprite_box"], sprite_scale=float(record.get("sprite_scale", 1.0)),
-        skeleton=skeleton, plan=creature.plan_creature(skeleton, physics), mesh=read_mesh(paths["mesh"]),
+        skeleton=skeleton, plan=creature.plan_creature(skeleton, physics), mesh=mesh_obj.read(paths["mesh"]),
         skin=skin, frames=read_gif_frames(paths["preview"], frame_count, height_px=200),
         photo_scale=photo_scale)
     write_bytes(output, figure)

@@ -15,16 +15,17 @@ from typing import Sequence
 
 import numpy as np
 
-from doodlewalk.artifacts import write_bytes
+from doodlewalk.formats import genome_npz
+from doodlewalk.formats.files import write_bytes
 
 
 def fitness_curves(genome_paths: Sequence[str | Path]) -> list[dict]:
     """Per genome file: ``label`` (seed), ``best`` and ``mean`` fitness per generation (m)."""
     curves = []
     for path in genome_paths:
-        with np.load(path, allow_pickle=False) as data:
-            curves.append({"label": f"seed {int(data['seed'])}", "drawing": str(data["drawing"]),
-                           "best": data["best_fitness"].copy(), "mean": data["mean_fitness"].copy()})
+        genome = genome_npz.read(path)
+        curves.append({"label": f"seed {int(genome['seed'])}", "drawing": str(genome["drawing"]),
+                       "best": genome["best_fitness"].copy(), "mean": genome["mean_fitness"].copy()})
     return curves
 
 

@@ -28,7 +28,8 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from doodlewalk.artifacts import ArtifactError, figure_png, write_bytes
+from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
+from doodlewalk.formats import genome_npz
 from doodlewalk.questionnaire import (AGREEMENT, EMOTION_VALENCE, LIKERT_KEYS, SATISFACTION, TITLES, read_responses,
                                       scale_of)
 
@@ -193,9 +194,9 @@ def fitness_per_drawing(genome_paths: Sequence[str | Path]) -> dict[str, dict[st
     runs: dict[str, list[tuple[np.ndarray, np.ndarray]]] = collections.defaultdict(list)
     generations = None
     for path in genome_paths:
-        with np.load(path, allow_pickle=False) as data:
-            best, mean = data["best_fitness"].astype(float), data["mean_fitness"].astype(float)
-            drawing = str(data["drawing"])
+        genome = genome_npz.read(path)
+        best, mean = genome["best_fitness"].astype(float), genome["mean_fitness"].astype(float)
+        drawing = str(genome["drawing"])
         if generations is None:
             generations = len(best)
         if len(best) != generations:

@@ -48,7 +48,7 @@ import numpy as np
 if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from doodlewalk.artifacts import ArtifactError, atomic_path, write_bytes  # noqa: E402
+from doodlewalk.formats.files import ArtifactError, atomic_path, write_bytes  # noqa: E402
 from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("render_preview")

@@ -86,14 +86,8 @@ import numpy as np
 if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from doodlewalk.artifacts import (  # noqa: E402
-    SKELETON_FORMAT,
-    check_skeleton_tree,
-    read_json,
-    read_mask,
-    write_png,
-    write_skeleton,
-)
+from doodlewalk.formats import character_json, mask_png, skeleton_json  # noqa: E402
+from doodlewalk.formats.files import write_png  # noqa: E402
 from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 from doodlewalk import body_parts  # noqa: E402
 
@@ -1458,7 +1452,7 @@ def _document(mask, settings, drawing_name, pts, bones, dist, frame) -> dict:
     joints = [{"id": k, "x": round(float(pts[inv[k]][0]), 3), "y": round(float(pts[inv[k]][1]), 3),
                "degree": int(degree[k])} for k in range(len(joint_id))]
     doc = {
-        "format": SKELETON_FORMAT,
+        "format": skeleton_json.FORMAT,
         "drawing": drawing_name,
         "image": {"width": int(mask.shape[1]), "height": int(mask.shape[0])},
         "pixels_per_metre": _pixels_per_metre(mask, settings),
@@ -1467,7 +1461,7 @@ def _document(mask, settings, drawing_name, pts, bones, dist, frame) -> dict:
         "bones": out_bones,
         "root_bone": 0,
     }
-    check_skeleton_tree(doc, drawing_name)
+    skeleton_json.check_tree(doc, drawing_name)
     parts = body_parts.body_parts(doc)
     for bone, kind, role in zip(doc["bones"], parts.kinds(), parts.roles()):
         bone["part"], bone["role"] = kind, role
@@ -1586,7 +1580,7 @@ def _sprite_box(extraction_path) -> list[float] | None:
     """The sprite's crop (x0, y0, x1, y1) in mask pixels, from character.json."""
     if extraction_path is None:
         return None
-    return read_json(extraction_path).get("sprite_box")
+    return character_json.read(extraction_path).get("sprite_box")
 
 
 def sprite_in_mask_pixels(sprite: np.ndarray, box) -> np.ndarray:
@@ -1600,14 +1594,14 @@ def sprite_in_mask_pixels(sprite: np.ndarray, box) -> np.ndarray:
 def process(mask_path, sprite_path, extraction_path, out_skeleton, out_overlay, drawing, settings) -> dict:
     """Read the inputs, skeletonize, write the skeleton JSON and the overlay PNG."""
     start = time.perf_counter()
-    mask = read_mask(mask_path)
+    mask = mask_png.read(mask_path)
     if not mask.any():
         raise ValueError(f"{mask_path}: the mask is empty (no character pixels)")
     skeleton = skeletonize(mask, settings, drawing)
     tips = sum(j["degree"] == 1 for j in skeleton["joints"])
     log.info("%s: %d joints, %d bones, %d tips, root bone %d, %.0f ms", drawing, len(skeleton["joints"]),
              len(skeleton["bones"]), tips, skeleton["root_bone"], 1000 * (time.perf_counter() - start))
-    write_skeleton(out_skeleton, skeleton)
+    skeleton_json.write(out_skeleton, skeleton)
     sprite = _load_sprite(sprite_path)
     box = _sprite_box(extraction_path)
     origin = (0.0, 0.0) if not box else (float(box[0]), float(box[1]))

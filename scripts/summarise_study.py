@@ -24,7 +24,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from doodlewalk.artifacts import ArtifactError, write_bytes
+from doodlewalk.formats.files import ArtifactError, write_bytes
 from doodlewalk.questionnaire import is_positive, read_responses
 
 log = logging.getLogger("summarise_study")

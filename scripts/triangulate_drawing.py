@@ -62,7 +62,7 @@ Vertices are in the pixel frame of the mask (x right, y down, the origin at
 the top-left corner of the top-left pixel, a pixel's centre at +0.5).
 Triangles have positive signed area computed from pixel coordinates
 (counter-clockwise in the OBJ's own coordinates; the world frame, y up,
-mirrors them, see ``doodlewalk.mesh_format``).
+mirrors them, see ``doodlewalk.formats.mesh_obj``).
 """
 
 import argparse
@@ -83,8 +83,8 @@ from skimage.measure import find_contours
 if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from doodlewalk.artifacts import ArtifactError, read_json, read_mask, write_png  # noqa: E402
-from doodlewalk.mesh_format import write_mesh  # noqa: E402
+from doodlewalk.formats import character_json, mask_png, mesh_obj  # noqa: E402
+from doodlewalk.formats.files import ArtifactError, write_png  # noqa: E402
 from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
 
 log = logging.getLogger("triangulate_drawing")
@@ -900,7 +900,7 @@ def draw_mesh(sprite_bgra: np.ndarray | None, sprite_box, vertices_px, triangles
 
 def read_character(path) -> dict:
     """character.json of an accepted drawing, with its sprite box and scale checked."""
-    record = read_json(path)
+    record = character_json.read(path)
     if record.get("status") != "accepted":
         raise ArtifactError(f"{path}: the drawing was not accepted ({record.get('reason')})")
     box, scale = record.get("sprite_box"), record.get("sprite_scale")
@@ -924,7 +924,7 @@ def process(mask_path, character_path, sprite_path, out_mesh, out_picture, drawi
             settings: MeshSettings) -> dict:
     """Read the inputs, triangulate, write mesh.obj and mesh.png; returns the mesh and its quality."""
     start = time.perf_counter()
-    mask = read_mask(mask_path)
+    mask = mask_png.read(mask_path)
     if not mask.any():
         raise ArtifactError(f"{mask_path}: the mask is empty (no character pixels)")
     record = read_character(character_path)
@@ -943,7 +943,7 @@ def process(mask_path, character_path, sprite_path, out_mesh, out_picture, drawi
     if sprite is not None and (sprite.shape[1], sprite.shape[0]) != size:
         raise ArtifactError(f"{sprite_path}: the sprite is {sprite.shape[1]} x {sprite.shape[0]} pixels, but "
                             f"{character_path}'s sprite_box and sprite_scale make it {size[0]} x {size[1]}")
-    write_mesh(out_mesh, mesh["vertices_px"], uv, mesh["triangles"], drawing, size)
+    mesh_obj.write(out_mesh, mesh["vertices_px"], uv, mesh["triangles"], drawing, size)
     picture = draw_mesh(sprite, record["sprite_box"], mesh["vertices_px"], mesh["triangles"], drawing, mask)
     write_png(out_picture, picture, level=1, png_filter=cv2.IMWRITE_PNG_FILTER_UP)
     return {**mesh, "uv": uv, "quality": quality}

@@ -49,7 +49,7 @@ def grid_mesh(mask: np.ndarray, step: int, cover: str = "centre") -> tuple[np.nd
 
 def mesh_document(mask: np.ndarray, sprite_box, sprite_scale: float, sprite_size, step: int,
                   cover: str = "centre", drawing: str = "drawing") -> dict:
-    """A mesh dict as ``mesh_format.read_mesh`` returns it, from a grid triangulation of ``mask``."""
+    """A mesh dict as ``mesh_obj.read`` returns it, from a grid triangulation of ``mask``."""
     vertices, triangles = grid_mesh(mask, step, cover)
     width, height = sprite_size
     sx = (vertices[:, 0] - sprite_box[0]) * sprite_scale
@@ -72,7 +72,7 @@ def write_obj(path: Path, mesh: dict) -> None:
 
 
 def read_obj(path: Path) -> dict:
-    """Read ``doodlewalk.mesh/1`` OBJ text into the dict ``mesh_format.read_mesh`` returns."""
+    """Read ``doodlewalk.mesh/1`` OBJ text into the dict ``mesh_obj.read`` returns."""
     vertices, uv, triangles, drawing, size = [], [], [], "", (0, 0)
     for line in Path(path).read_text().splitlines():
         fields = line.split()

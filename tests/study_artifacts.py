@@ -5,7 +5,6 @@ their formats (mesh.obj ``doodlewalk.mesh/1``, a glTF 2.0 binary with one skinne
 named ``bone_<id>``, an animated GIF) so the figure code is tested on what it will read.
 """
 
-import json
 from pathlib import Path
 
 import cv2
@@ -13,7 +12,8 @@ import numpy as np
 from PIL import Image
 from scipy.spatial import Delaunay
 
-from doodlewalk import artifacts, creature
+from doodlewalk import creature
+from doodlewalk.formats import character_json, mask_png, skeleton_json
 
 
 def creature_mask(skeleton: dict) -> np.ndarray:
@@ -131,11 +131,11 @@ def make_drawing_artifacts(folder: Path, kind: str = "quadruped") -> dict[str, P
     photo = np.full((height, width, 3), 240, dtype=np.uint8)
     photo[mask] = (40, 90, 200)
     Image.fromarray(photo).save(paths["photo"])
-    artifacts.write_mask(paths["mask"], mask)
+    mask_png.write(paths["mask"], mask)
     Image.fromarray(colour).save(paths["sprite"])
-    paths["record"].write_text(json.dumps({"status": "accepted", "sprite_box": [0, 0, width, height],
-                                           "sprite_scale": 1.0}))
-    artifacts.write_skeleton(paths["skeleton"], skeleton)
+    character_json.write(paths["record"], {"status": "accepted", "reason": None, "source": paths["photo"].name,
+                                           "sprite_box": [0, 0, width, height], "sprite_scale": 1.0})
+    skeleton_json.write(paths["skeleton"], skeleton)
     vertices, triangles = grid_mesh(mask)
     write_obj(paths["mesh"], vertices, triangles, drawing, (width, height))
     plan = creature.plan_creature(skeleton)

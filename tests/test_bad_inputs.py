@@ -18,8 +18,9 @@ import pytest
 import yaml
 
 import bad_inputs as bad
-from doodlewalk import artifacts
-from doodlewalk.drawings import drawing_name
+from doodlewalk.formats.files import read_json
+from doodlewalk.formats import mask_png, skeleton_json
+from doodlewalk.workflow.drawings import drawing_name
 from workflow_harness import copy_corpus, fresh_copy, nothing_left_to_do, snakemake, write_config
 
 pytestmark = pytest.mark.slow
@@ -94,7 +95,7 @@ def folder_files(clone, name):
 def test_refused_with_the_file_and_the_reason(bad_run, maker):
     filename = bad_run["sources"][maker.__name__]
     name = drawing_name(filename)
-    record = artifacts.read_json(bad_run["clone"] / "results" / name / "character.json")
+    record = read_json(bad_run["clone"] / "results" / name / "character.json")
     assert record["status"] == "refused" and record["source"] == filename
     assert record["reason"].startswith(f"{filename}: ") and REFUSED[maker] in record["reason"], record["reason"]
     row = bad_run["rows"][name]
@@ -126,14 +127,14 @@ def test_every_good_drawing_finished(bad_run):
 def test_valid_unusual_images_are_accepted_and_finish(bad_run, maker):
     filename = bad_run["sources"][maker.__name__]
     name = drawing_name(filename)
-    record = artifacts.read_json(bad_run["clone"] / "results" / name / "character.json")
+    record = read_json(bad_run["clone"] / "results" / name / "character.json")
     assert record["status"] == "accepted", record.get("reason")
     assert folder_files(bad_run["clone"], name) == folder_files(bad_run["clone"], bad.GOOD)
 
 
 def test_valid_modes_find_the_same_character(bad_run):
     """16-bit, gray, palette, CMYK and gray+alpha copies of one drawing give (nearly) one mask."""
-    masks = [artifacts.read_mask(bad_run["clone"] / "results" / drawing_name(bad_run["sources"][m.__name__])
+    masks = [mask_png.read(bad_run["clone"] / "results" / drawing_name(bad_run["sources"][m.__name__])
                                  / "mask.png") for m in VALID_MODES]
     for mask in masks[1:]:
         assert np.count_nonzero(mask & masks[0]) / np.count_nonzero(mask | masks[0]) > 0.97
@@ -142,7 +143,7 @@ def test_valid_modes_find_the_same_character(bad_run):
 @pytest.mark.parametrize("filename", list(AWKWARD_NAMES))
 def test_awkward_names_become_safe_names(bad_run, filename):
     name = AWKWARD_NAMES[filename]
-    record = artifacts.read_json(bad_run["clone"] / "results" / name / "character.json")
+    record = read_json(bad_run["clone"] / "results" / name / "character.json")
     assert record["source"] == filename and record["status"] == "accepted"
     assert bad_run["rows"][name]["source"] == filename
     assert folder_files(bad_run["clone"], name) == folder_files(bad_run["clone"], bad.GOOD)
@@ -151,7 +152,7 @@ def test_awkward_names_become_safe_names(bad_run, filename):
 def test_a_blob_with_no_limbs_bends_its_body_and_moves(bad_run):
     """A limbless blob's skeleton is its body line cut into bones (a chain): it crawls like a worm."""
     folder = bad_run["clone"] / "results" / "blob"
-    skeleton = artifacts.read_skeleton(folder / "skeleton.json")
+    skeleton = skeleton_json.read(folder / "skeleton.json")
     assert len(skeleton["bones"]) > 1 and all(j["degree"] <= 2 for j in skeleton["joints"]), "a chain"
     with np.load(folder / "seed1" / "genome.npz") as genome:
         assert genome["best_fitness"].max() > 0 and abs(float(genome["best_distance_m"])) > 0.05
@@ -175,7 +176,7 @@ def test_a_one_bone_creature_rolls_and_finishes(one_bone_run):
     """One bone, no joint: a virtual motor against the world turns it; it evolves, moves and is exported."""
     clone, config = one_bone_run
     folder = clone / "results" / "blob"
-    assert len(artifacts.read_skeleton(folder / "skeleton.json")["bones"]) == 1
+    assert len(skeleton_json.read(folder / "skeleton.json")["bones"]) == 1
     with np.load(folder / "seed1" / "genome.npz") as genome:
         assert genome["best_fitness"].max() > 0 and abs(float(genome["best_distance_m"])) > 0.05
     dry = nothing_left_to_do(clone, "--configfile", config.name)
@@ -183,7 +184,7 @@ def test_a_one_bone_creature_rolls_and_finishes(one_bone_run):
 
 
 def test_two_characters_of_a_size_take_the_first_and_record_the_other(bad_run):
-    record = artifacts.read_json(bad_run["clone"] / "results" / "two_creatures" / "character.json")
+    record = read_json(bad_run["clone"] / "results" / "two_creatures" / "character.json")
     first, second = record["candidates"][:2]
     assert first["chosen"] and not second["chosen"]
     assert first["bbox"][0] < second["bbox"][0], "of equals, the first in reading order"
@@ -248,7 +249,7 @@ def test_two_files_with_one_name_stop_the_run_naming_both(bad_run, tmp_path):
     ("ghost_drawing.csv", 2, "drawing '99_not_a_drawing' is not in the drawings folder"),
 ])
 def test_bad_questionnaire_rows_are_reported_with_file_and_line(bad_run, filename, line, words):
-    document = artifacts.read_json(bad_run["clone"] / "results" / "study" / "responses.json")
+    document = read_json(bad_run["clone"] / "results" / "study" / "responses.json")
     problems = [p for p in document["problems"] if p["file"].endswith(filename)]
     assert len(problems) == 1 and problems[0]["line"] == line and words in problems[0]["reason"], problems
     assert not any(r["file"].endswith(filename) for r in document["responses"]), "the bad row is left out"

@@ -4,7 +4,7 @@ import pytest
 
 import evolve_controller as ec
 from doodlewalk import creature
-from doodlewalk.artifacts import write_skeleton
+from doodlewalk.formats import skeleton_json
 
 SETTINGS = {"evolution": {"population": 6, "generations": 4, "seconds": 1.0}}
 
@@ -27,7 +27,7 @@ def killing_log(after_generation: int, lines: list):
 @pytest.fixture(scope="module")
 def skeleton_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("skeleton") / "skeleton.json"
-    write_skeleton(path, creature.example_skeleton("quadruped"))
+    skeleton_json.write(path, creature.example_skeleton("quadruped"))
     return path
 
 
@@ -49,7 +49,7 @@ def test_resumed_evolution_equals_uninterrupted(tmp_path, skeleton_file, optimiz
     genome = tmp_path / "seed3" / "genome.npz"
     lines: list[str] = []
     with pytest.raises(Killed):
-        ec.evolve(ec.read_skeleton(skeleton_file), settings, 3, log=killing_log(killed_after, lines),
+        ec.evolve(skeleton_json.read(skeleton_file), settings, 3, log=killing_log(killed_after, lines),
                   checkpoint=ec.checkpoint_path(genome))
     assert ec.checkpoint_path(genome).exists() and not genome.exists()
     log = tmp_path / "resume.log"
@@ -66,7 +66,7 @@ def test_checkpoint_of_other_inputs_is_ignored(tmp_path, skeleton_file, uninterr
     genome = tmp_path / "seed3" / "genome.npz"
     other_seed = {"evolution": dict(SETTINGS["evolution"])}
     with pytest.raises(Killed):
-        ec.evolve(ec.read_skeleton(skeleton_file), other_seed, 4, log=killing_log(2, []),
+        ec.evolve(skeleton_json.read(skeleton_file), other_seed, 4, log=killing_log(2, []),
                   checkpoint=ec.checkpoint_path(genome))
     log = tmp_path / "evolve.log"
     ec.evolve_file(skeleton_file, genome, SETTINGS, 3, 1, log)
@@ -79,7 +79,7 @@ def test_damaged_checkpoint_is_ignored(tmp_path, skeleton_file, uninterrupted, d
     genome = tmp_path / "seed3" / "genome.npz"
     checkpoint = ec.checkpoint_path(genome)
     with pytest.raises(Killed):
-        ec.evolve(ec.read_skeleton(skeleton_file), SETTINGS, 3, log=killing_log(2, []), checkpoint=checkpoint)
+        ec.evolve(skeleton_json.read(skeleton_file), SETTINGS, 3, log=killing_log(2, []), checkpoint=checkpoint)
     data = checkpoint.read_bytes()
     checkpoint.write_bytes(data[: len(data) // 2] if damage is None else damage)
     log = tmp_path / "evolve.log"

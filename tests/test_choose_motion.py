@@ -15,7 +15,9 @@ from hypothesis import given, settings as hypothesis_settings, strategies as st
 import choose_motion
 import evolve_controller
 from choose_motion import Loop, MotionSettings, SeedMotion
-from doodlewalk import artifacts, creature
+from doodlewalk import creature
+from doodlewalk.formats.files import ArtifactError
+from doodlewalk.formats import genome_npz, motion_json, skeleton_json
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -241,12 +243,12 @@ def tiny_genomes(tmp_path_factory):
     """Three real genomes of a quadruped from a tiny evolution (population 8, 3 generations, 2 s)."""
     folder = tmp_path_factory.mktemp("tiny") / "results" / "quadruped"
     skeleton = creature.example_skeleton("quadruped")
-    artifacts.write_skeleton(folder / "skeleton.json", skeleton)
+    skeleton_json.write(folder / "skeleton.json", skeleton)
     settings = {"evolution": {"population": 8, "generations": 3, "seconds": 2.0}}
     paths = []
     for seed in (1, 2, 3):
         path = folder / f"seed{seed}" / "genome.npz"
-        evolve_controller.write_genome(path, evolve_controller.evolve(skeleton, settings, seed))
+        genome_npz.write(path, evolve_controller.evolve(skeleton, settings, seed))
         paths.append(path)
     return folder, paths
 
@@ -255,7 +257,7 @@ def test_motion_json_from_real_genomes_follows_its_schema_and_contract(tiny_geno
     folder, genomes = tiny_genomes
     out = folder / "motion.json"
     document = choose_motion.choose_file(folder / "skeleton.json", genomes, out, MotionSettings())
-    motion = artifacts.read_motion(out)
+    motion = motion_json.read(out)
     assert motion == json.loads(out.read_text()) and motion["format"] == "doodlewalk.motion/1"
     assert [s["seed"] for s in motion["seeds"]] == [1, 2, 3] and motion["chosen_seed"] in (1, 2, 3)
     assert motion["fps"] == 30.0 and len(motion["time_s"]) == 61, "2 s of the evolution's replay at 30 fps"
@@ -264,7 +266,7 @@ def test_motion_json_from_real_genomes_follows_its_schema_and_contract(tiny_geno
     assert loop["start_frame"] >= 30, "the first second is dropped"
     # The replay of the chosen genome is the evolution's run: its fitness is the evolution's best.
     chosen = next(s for s in motion["seeds"] if s["seed"] == motion["chosen_seed"])
-    genome = evolve_controller.read_genome(genomes[motion["chosen_seed"] - 1])
+    genome = genome_npz.read(genomes[motion["chosen_seed"] - 1])
     replay = creature.replay(creature.example_skeleton("quadruped"), genome["weights"], genome["settings"])
     assert replay["fitness"] == pytest.approx(chosen["fitness"], abs=1e-6)
     positions = np.asarray(motion["positions_m"])
@@ -299,8 +301,8 @@ def test_a_broken_motion_file_is_an_error_naming_it(tiny_genomes, tmp_path):
         breakage(broken)
         path = tmp_path / "broken.json"
         path.write_text(json.dumps(broken))
-        with pytest.raises(artifacts.ArtifactError, match=f"broken.json.*{message}|{message}.*broken.json"):
-            artifacts.read_motion(path)
+        with pytest.raises(ArtifactError, match=f"broken.json.*{message}|{message}.*broken.json"):
+            motion_json.read(path)
 
 
 def test_too_short_a_replay_of_a_real_genome_says_which_setting_to_change(tiny_genomes, tmp_path):
@@ -312,7 +314,7 @@ def test_too_short_a_replay_of_a_real_genome_says_which_setting_to_change(tiny_g
 
 def test_a_genome_of_another_skeleton_is_an_error_naming_it(tiny_genomes, tmp_path):
     folder, genomes = tiny_genomes
-    artifacts.write_skeleton(tmp_path / "skeleton.json", dict(creature.example_skeleton("stick"), drawing="quadruped"))
+    skeleton_json.write(tmp_path / "skeleton.json", dict(creature.example_skeleton("stick"), drawing="quadruped"))
     with pytest.raises(ValueError, match="seed1/genome.npz"):
         choose_motion.choose_file(tmp_path / "skeleton.json", genomes, tmp_path / "motion.json", MotionSettings())
     assert not (tmp_path / "motion.json").exists()
@@ -332,7 +334,7 @@ def test_the_rule_chooses_a_motion_from_a_tiny_evolution(tmp_path):
                "--configfile", str(tmp_path / "config.yaml")]
     result = subprocess.run(command, capture_output=True, text=True, timeout=900)
     assert result.returncode == 0, result.stderr[-4000:]
-    motion = artifacts.read_motion(tmp_path / target)
+    motion = motion_json.read(tmp_path / target)
     assert motion["fps"] == 20 and len(motion["time_s"]) == 41
     assert [s["seed"] for s in motion["seeds"]] == [1, 2]
     log = (tmp_path / "logs" / "choose_motion" / "03_quadruped_marker.log").read_text()
@@ -344,14 +346,14 @@ def test_a_run_that_ended_early_gives_only_frames_the_evolution_scored(tmp_path)
     """Regression: the replay went on after an early end and the loop could be cut from frames
     after the body flipped, which the evolution never scored."""
     skeleton = creature.example_skeleton("stick")
-    artifacts.write_skeleton(tmp_path / "skeleton.json", skeleton)
+    skeleton_json.write(tmp_path / "skeleton.json", skeleton)
     # A flip limit so tight that every run ends early (stick figures wobble more than 0.02 rad).
     settings = {"evolution": {"population": 8, "generations": 2, "seconds": 3.0, "flip_limit_rad": 0.02}}
     path = tmp_path / "seed1" / "genome.npz"
-    evolve_controller.write_genome(path, evolve_controller.evolve(skeleton, settings, 1))
+    genome_npz.write(path, evolve_controller.evolve(skeleton, settings, 1))
     out = tmp_path / "motion.json"
     choose_motion.choose_file(tmp_path / "skeleton.json", [path], out, MotionSettings())
-    motion = artifacts.read_motion(out)
+    motion = motion_json.read(out)
     seed = motion["seeds"][0]
     assert seed["cause"] == "flip" and seed["end_time_s"] < 3.0
     assert motion["time_s"][-1] <= seed["end_time_s"] + 1e-6
@@ -360,5 +362,5 @@ def test_a_run_that_ended_early_gives_only_frames_the_evolution_scored(tmp_path)
     broken = json.loads(out.read_text())
     broken["seeds"][0]["end_time_s"] = motion["time_s"][-1] / 2
     (tmp_path / "broken.json").write_text(json.dumps(broken))
-    with pytest.raises(artifacts.ArtifactError, match="broken.json.*never scored"):
-        artifacts.read_motion(tmp_path / "broken.json")
+    with pytest.raises(ArtifactError, match="broken.json.*never scored"):
+        motion_json.read(tmp_path / "broken.json")

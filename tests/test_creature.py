@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from doodlewalk import creature
-from doodlewalk.artifacts import check_skeleton_tree, validate
+from doodlewalk.formats.files import validate
+from doodlewalk.formats import skeleton_json
 
 KINDS = ("stick", "quadruped", "twelve", "blob")
 NO_RULES = {"evolution": {"max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9,
@@ -21,7 +22,7 @@ PAPER = {"physics": {"motor_control": "speed", "motor_max_speed_rad_s": 2.0, "tr
 def skeleton(kind):
     doc = creature.example_skeleton(kind)
     validate(doc, "skeleton", "test")
-    check_skeleton_tree(doc, "test")
+    skeleton_json.check_tree(doc, "test")
     return doc
 
 

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from doodlewalk.drawings import NAME_PATTERN, DrawingsError, drawing_name, find_drawings
+from doodlewalk.workflow.drawings import NAME_PATTERN, DrawingsError, drawing_name, find_drawings
 
 
 @pytest.mark.parametrize(

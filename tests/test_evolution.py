@@ -10,7 +10,7 @@ import pytest
 import evolve_controller as ec
 import plot_fitness
 from doodlewalk import creature
-from doodlewalk.artifacts import write_skeleton
+from doodlewalk.formats import genome_npz, skeleton_json
 
 TINY = {"evolution": {"population": 6, "generations": 2, "seconds": 1.0}}
 
@@ -18,7 +18,7 @@ TINY = {"evolution": {"population": 6, "generations": 2, "seconds": 1.0}}
 @pytest.fixture()
 def skeleton_file(tmp_path):
     path = tmp_path / "skeleton.json"
-    write_skeleton(path, creature.example_skeleton("quadruped"))
+    skeleton_json.write(path, creature.example_skeleton("quadruped"))
     return path
 
 
@@ -64,7 +64,7 @@ def test_same_inputs_give_the_same_bytes(tmp_path, skeleton_file):
     ec.evolve_file(skeleton_file, a, TINY, 4, 1, tmp_path / "a.log")
     ec.evolve_file(skeleton_file, b, TINY, 4, 1, tmp_path / "b.log")
     ec.evolve_file(skeleton_file, c, TINY, 4, 2, tmp_path / "c.log")  # two processes
-    assert list(members(a)) == [f"{key}.npy" for key in ec.GENOME_KEYS]
+    assert list(members(a)) == [f"{key}.npy" for key in genome_npz.KEYS]
     assert a.read_bytes() == b.read_bytes() == c.read_bytes(), "the genome holds no wall time"
     log = (tmp_path / "a.log").read_text().splitlines()
     assert sum(line.startswith("generation ") for line in log) == 2
@@ -73,9 +73,9 @@ def test_same_inputs_give_the_same_bytes(tmp_path, skeleton_file):
 def test_genome_file_content(tmp_path, skeleton_file):
     path = tmp_path / "genome.npz"
     ec.evolve_file(skeleton_file, path, TINY, 0, 1)
-    genome = ec.read_genome(path)
+    genome = genome_npz.read(path)
     with np.load(path, allow_pickle=False) as data:  # a plain NPZ, no pickles
-        assert set(data.files) == set(ec.GENOME_KEYS)
+        assert set(data.files) == set(genome_npz.KEYS)
     plan = creature.plan_creature(creature.example_skeleton("quadruped"))
     layout = creature.network_layout(plan)
     assert genome["layout"] == layout.as_dict()
@@ -95,7 +95,7 @@ def test_snakemake_and_command_line_entry_points(tmp_path, skeleton_file):
                            output=SimpleNamespace(genome=str(out)), params=SimpleNamespace(settings=TINY),
                            wildcards=SimpleNamespace(seed="7"), threads=1, log=[str(tmp_path / "evolve.log")])
     ec.run(fake)
-    assert int(ec.read_genome(out)["seed"]) == 7
+    assert int(genome_npz.read(out)["seed"]) == 7
     cli = tmp_path / "cli.npz"
     ec.main([str(skeleton_file), str(cli), "--seed", "7", "--set", "evolution.population=6",
              "--set", "evolution.generations=2", "--set", "evolution.seconds=1.0"])

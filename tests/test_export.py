@@ -7,7 +7,7 @@ import pygltflib
 import pytest
 
 import export_character as ec
-from doodlewalk.artifacts import ArtifactError
+from doodlewalk.formats.files import ArtifactError
 from drawn_characters import mesh_document, motion_document, read_obj, stick_character, write_obj
 
 COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
@@ -208,9 +208,9 @@ def test_blend_mode_and_lit_material_are_options(character):
 
 
 def test_the_test_motion_follows_the_motion_stages_schema(character):
-    from doodlewalk import artifacts
+    from doodlewalk.formats import motion_json
 
-    artifacts.validate_motion(character["motion"], "test motion")
+    motion_json.validate(character["motion"], "test motion")
 
 
 def test_the_private_obj_reader_reads_what_the_contract_writes(tmp_path, character):
@@ -221,18 +221,19 @@ def test_the_private_obj_reader_reads_what_the_contract_writes(tmp_path, charact
     assert back["texture_size"] == character["mesh"]["texture_size"]
 
 
-@pytest.mark.skipif(importlib.util.find_spec("doodlewalk.mesh_format") is None,
-                    reason="doodlewalk.mesh_format (the mesh stage's reader) is not merged yet")
+@pytest.mark.skipif(importlib.util.find_spec("doodlewalk.formats.mesh_obj") is None,
+                    reason="doodlewalk.formats.mesh_obj (the mesh stage's reader) is not merged yet")
 def test_the_command_line_writes_the_glb_from_files(tmp_path, character):
     import json
 
-    from doodlewalk import artifacts, mesh_format
+    from doodlewalk.formats import mesh_obj
+    from doodlewalk.formats import motion_json
 
     mesh = character["mesh"]
-    mesh_format.write_mesh(tmp_path / "mesh.obj", mesh["vertices_px"], mesh["uv"], mesh["triangles"],
+    mesh_obj.write(tmp_path / "mesh.obj", mesh["vertices_px"], mesh["uv"], mesh["triangles"],
                            mesh["drawing"], mesh["texture_size"])
     (tmp_path / "skeleton.json").write_text(json.dumps(character["skeleton"]))
-    artifacts.write_motion(tmp_path / "motion.json", character["motion"])
+    motion_json.write(tmp_path / "motion.json", character["motion"])
     (tmp_path / "sprite.png").write_bytes(character["sprite_png"])
     ec.main([str(tmp_path / name) for name in ("mesh.obj", "skeleton.json", "motion.json", "sprite.png",
                                                "stick.glb")])

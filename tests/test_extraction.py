@@ -8,7 +8,7 @@ import pytest
 from PIL import Image
 
 import extract_drawing as ed
-from doodlewalk import artifacts
+from doodlewalk.formats import mask_png
 
 SETTINGS = ed.ExtractionSettings()
 
@@ -132,7 +132,7 @@ def test_outputs_are_byte_identical_across_runs(tmp_path):
         ed.write_outputs(result, tmp_path / f"m{run}.png", tmp_path / f"s{run}.png")
         outputs.append(((tmp_path / f"m{run}.png").read_bytes(), (tmp_path / f"s{run}.png").read_bytes()))
     assert outputs[0] == outputs[1]
-    mask = artifacts.read_mask(tmp_path / "m0.png")
+    mask = mask_png.read(tmp_path / "m0.png")
     assert set(np.unique(cv2.imread(str(tmp_path / "m0.png"), cv2.IMREAD_UNCHANGED))) <= {0, 255}
     assert mask.shape == page.shape[:2]
 

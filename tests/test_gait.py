@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from doodlewalk import artifacts, creature, gait
+from doodlewalk import creature, gait
+from doodlewalk.formats import motion_json
 from doodlewalk.body_parts import body_parts, limb_chains, part_extents
 
 REPO = Path(__file__).resolve().parents[1]
@@ -98,7 +99,7 @@ def motion_doc(skel, positions, angles, loop=(0, 30), fps=FPS, periodicity=0.9, 
              "end_time_s": (n_frames - 1) / fps}
     other = dict(entry, seed=seed + 1, periodicity=0.1, cause="flip", end_time_s=0.5)
     return {
-        "format": artifacts.MOTION_FORMAT,
+        "format": motion_json.FORMAT,
         "drawing": skel["drawing"],
         "chosen_seed": seed,
         "choice": {"score": "hand-made", "reason": "hand-made"},
@@ -304,7 +305,7 @@ def test_the_roles_of_the_skeleton_as_drawn_are_those_of_the_motions_frame_0():
 
 def test_the_hand_made_motions_are_valid_motion_documents_starting_as_drawn():
     for name, (motion, skel) in cases().items():
-        artifacts.validate_motion(motion, name)
+        motion_json.validate(motion, name)
         plan = creature.plan_creature(skel)
         assert np.array_equal(np.asarray(motion["positions_m"][0]), plan.centres), name
         assert np.array_equal(np.asarray(motion["angles_rad"][0]), plan.angles), name

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import build_gallery
-from doodlewalk import artifacts
+from doodlewalk.formats.files import ArtifactError
 import render_preview as rp
 import skinned_strip as strip
 
@@ -144,7 +144,7 @@ def test_a_broken_motion_is_an_error_naming_it(tmp_path):
     (tmp_path / "x").mkdir()
     (tmp_path / "x" / "motion.json").write_text(json.dumps(motion_document("x", chosen=7)))
     (tmp_path / "drawings.tsv").write_text("drawing\tsource\tstatus\treason\nx\tx.jpg\taccepted\t\n")
-    with pytest.raises(artifacts.ArtifactError, match="motion.json"):
+    with pytest.raises(ArtifactError, match="motion.json"):
         build_gallery.build_gallery(tmp_path / "drawings.tsv", tmp_path / "index.html")
     assert not (tmp_path / "index.html").exists()
 

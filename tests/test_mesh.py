@@ -11,8 +11,8 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import triangulate_drawing as td
-from doodlewalk.artifacts import ArtifactError, read_mask, write_json, write_mask
-from doodlewalk.mesh_format import MESH_FORMAT, read_mesh, write_mesh
+from doodlewalk.formats.files import ArtifactError, write_json
+from doodlewalk.formats import mask_png, mesh_obj
 
 REPO = Path(__file__).resolve().parents[1]
 TRUTH = REPO / "study" / "ground_truth"
@@ -273,20 +273,20 @@ def test_the_mesh_file_round_trips(tmp_path):
     mesh = td.triangulate(mask, SETTINGS)
     uv = td.texture_coordinates(mesh["vertices_px"], [0, 0, 200, 200], 1.0, (200, 200))
     path = tmp_path / "mesh.obj"
-    write_mesh(path, mesh["vertices_px"], uv, mesh["triangles"], "zoe_s_cat", (200, 200))
-    back = read_mesh(path)
+    mesh_obj.write(path, mesh["vertices_px"], uv, mesh["triangles"], "zoe_s_cat", (200, 200))
+    back = mesh_obj.read(path)
     assert back["drawing"] == "zoe_s_cat" and back["texture_size"] == (200, 200)
     assert np.array_equal(back["triangles"], mesh["triangles"])
     assert np.abs(back["vertices_px"] - mesh["vertices_px"]).max() <= 0.0005 + 1e-9
     assert np.abs(back["uv"] - uv).max() <= 0.0000005 + 1e-12
     text = path.read_text()
     assert text.splitlines()[:4] == [
-        f"# {MESH_FORMAT}", "# drawing zoe_s_cat", "# texture sprite.png 200 200",
+        f"# {mesh_obj.FORMAT}", "# drawing zoe_s_cat", "# texture sprite.png 200 200",
         f"# vertices {len(uv)} triangles {len(mesh['triangles'])}",
     ]
     # Writing what was read gives the same bytes.
     again = tmp_path / "again.obj"
-    write_mesh(again, back["vertices_px"], back["uv"], back["triangles"], back["drawing"], back["texture_size"])
+    mesh_obj.write(again, back["vertices_px"], back["uv"], back["triangles"], back["drawing"], back["texture_size"])
     assert again.read_bytes() == path.read_bytes()
 
 
@@ -294,21 +294,21 @@ def test_a_broken_mesh_file_is_an_error_naming_it(tmp_path):
     path = tmp_path / "mesh.obj"
     path.write_text("v 1 2 0\n")
     with pytest.raises(ArtifactError, match="mesh.obj.*not a doodlewalk.mesh/1"):
-        read_mesh(path)
-    path.write_text(f"# {MESH_FORMAT}\n# drawing x\n# texture sprite.png 4 4\n# vertices 3 triangles 1\n"
+        mesh_obj.read(path)
+    path.write_text(f"# {mesh_obj.FORMAT}\n# drawing x\n# texture sprite.png 4 4\n# vertices 3 triangles 1\n"
                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 4/4\n")
     with pytest.raises(ArtifactError, match="does not exist"):
-        read_mesh(path)
-    path.write_text(f"# {MESH_FORMAT}\n# drawing x\n# texture sprite.png 4 4\n# vertices 4 triangles 1\n"
+        mesh_obj.read(path)
+    path.write_text(f"# {mesh_obj.FORMAT}\n# drawing x\n# texture sprite.png 4 4\n# vertices 4 triangles 1\n"
                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n")
     with pytest.raises(ArtifactError, match="header says 4 vertices"):
-        read_mesh(path)
+        mesh_obj.read(path)
 
 
 def test_the_stage_writes_a_mesh_and_a_picture_and_is_deterministic(tmp_path):
     mask = creature(300, 3, 8, 10)
-    write_mask(tmp_path / "mask.png", mask)
-    record = {"status": "accepted", "reason": None, "sprite_box": [20, 20, 280, 300], "sprite_scale": 0.5}
+    mask_png.write(tmp_path / "mask.png", mask)
+    record = {"status": "accepted", "reason": None, "source": "x.png", "sprite_box": [20, 20, 280, 300], "sprite_scale": 0.5}
     write_json(tmp_path / "character.json", record)
     sprite = np.zeros((140, 130, 4), np.uint8)
     sprite[..., 2], sprite[..., 3] = 200, 255
@@ -320,7 +320,7 @@ def test_the_stage_writes_a_mesh_and_a_picture_and_is_deterministic(tmp_path):
                    "legs", SETTINGS)
         outputs.append((mesh_path.read_bytes(), picture.read_bytes()))
     assert outputs[0] == outputs[1]
-    mesh = read_mesh(tmp_path / "mesh1.obj")
+    mesh = mesh_obj.read(tmp_path / "mesh1.obj")
     assert mesh["texture_size"] == (130, 140)
     assert np.all(td.triangle_areas(mesh["vertices_px"], mesh["triangles"]) > 0)
     assert mesh["uv"].min() >= 0 and mesh["uv"].max() <= 1
@@ -332,8 +332,8 @@ def test_the_stage_writes_a_mesh_and_a_picture_and_is_deterministic(tmp_path):
 
 
 def test_a_sprite_that_does_not_match_character_json_is_an_error(tmp_path):
-    write_mask(tmp_path / "mask.png", disc(100, (50, 50), 30))
-    write_json(tmp_path / "character.json", {"status": "accepted", "sprite_box": [10, 10, 90, 90], "sprite_scale": 1})
+    mask_png.write(tmp_path / "mask.png", disc(100, (50, 50), 30))
+    write_json(tmp_path / "character.json", {"status": "accepted", "reason": None, "source": "x.png", "sprite_box": [10, 10, 90, 90], "sprite_scale": 1})
     cv2.imwrite(str(tmp_path / "sprite.png"), np.zeros((40, 40, 4), np.uint8))
     with pytest.raises(ArtifactError, match="sprite.png: the sprite is 40 x 40 pixels.*80 x 80"):
         td.process(tmp_path / "mask.png", tmp_path / "character.json", tmp_path / "sprite.png",
@@ -342,15 +342,15 @@ def test_a_sprite_that_does_not_match_character_json_is_an_error(tmp_path):
 
 
 def test_the_command_line_refuses_a_refused_drawing(tmp_path):
-    write_mask(tmp_path / "mask.png", disc(100, (50, 50), 30))
-    write_json(tmp_path / "character.json", {"status": "refused", "reason": "blank page"})
+    mask_png.write(tmp_path / "mask.png", disc(100, (50, 50), 30))
+    write_json(tmp_path / "character.json", {"status": "refused", "reason": "blank page", "source": "x.png"})
     code = td.main(["--mask", str(tmp_path / "mask.png"), "--character", str(tmp_path / "character.json"),
                     "--out-mesh", str(tmp_path / "mesh.obj"), "--out-picture", str(tmp_path / "mesh.png"),
                     "--drawing", "x"])
     assert code == 1
     assert not (tmp_path / "mesh.obj").exists()
-    write_json(tmp_path / "character.json", {"status": "accepted", "sprite_box": [0, 0, 100, 100]})
-    with pytest.raises(ArtifactError, match="character.json: sprite_scale"):
+    write_json(tmp_path / "character.json", {"status": "accepted", "reason": None, "source": "x.png", "sprite_box": [0, 0, 100, 100]})
+    with pytest.raises(ArtifactError, match=r"character\.json: .*sprite_scale"):
         td.read_character(tmp_path / "character.json")
 
 
@@ -387,7 +387,7 @@ def regions(mask: np.ndarray, min_area_px: float) -> dict:
 @lru_cache(maxsize=None)
 def corpus_mesh(path: Path) -> tuple[np.ndarray, dict, dict]:
     """(mask, mesh, quality) of a corpus silhouette, made once per test session."""
-    mask = read_mask(path)
+    mask = mask_png.read(path)
     mesh = td.triangulate(mask, SETTINGS)
     return mask, mesh, td.mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
 
@@ -417,7 +417,7 @@ def test_the_corpus_as_a_whole_is_faithful():
 
 def test_real_reference_masks_meet_the_targets(shared_drawings):
     for path in sorted((shared_drawings / "masks").glob("*.png")):
-        mask = read_mask(path)
+        mask = mask_png.read(path)
         check_targets(mask, td.triangulate(mask, SETTINGS))
 
 

@@ -11,7 +11,7 @@ from PIL import Image
 
 import render_preview as rp
 import skinned_strip as strip
-from doodlewalk.artifacts import ArtifactError
+from doodlewalk.formats.files import ArtifactError
 
 SMALL = rp.PreviewSettings(width_px=240, height_px=180)
 

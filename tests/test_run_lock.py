@@ -5,8 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from doodlewalk import run_lock
-from doodlewalk.run_lock import claim_directory
+from doodlewalk.workflow import run_lock
+from doodlewalk.workflow.run_lock import claim_directory
 
 
 def stale_locks(state):
@@ -32,7 +32,7 @@ def test_locks_of_a_live_run_are_left_alone(tmp_path):
     holder, _ = claim_directory(state)  # this process is the live run
     stale_locks(state)
     other = subprocess.run(
-        [sys.executable, "-c", "import sys; from doodlewalk.run_lock import claim_directory; "
+        [sys.executable, "-c", "import sys; from doodlewalk.workflow.run_lock import claim_directory; "
          f"h, removed = claim_directory({str(state)!r}); print(h is None, removed)"],
         capture_output=True, text=True, check=True, env=_env())
     holder.close()
@@ -42,12 +42,12 @@ def test_locks_of_a_live_run_are_left_alone(tmp_path):
 
 def _env():
     """The environment of a child Python that imports doodlewalk from scripts/."""
-    return {**os.environ, "PYTHONPATH": str(Path(run_lock.__file__).resolve().parents[1])}
+    return {**os.environ, "PYTHONPATH": str(Path(run_lock.__file__).resolve().parents[2])}
 
 
 def test_the_claim_dies_with_its_process(tmp_path):
     state = tmp_path / ".snakemake"
-    subprocess.run([sys.executable, "-c", "import os, sys; from doodlewalk.run_lock import claim_directory; "
+    subprocess.run([sys.executable, "-c", "import os, sys; from doodlewalk.workflow.run_lock import claim_directory; "
                     f"h, _ = claim_directory({str(state)!r}); os.kill(os.getpid(), 9)"], env=_env())
     handle, _ = claim_directory(state)
     assert handle is not None, "a SIGKILLed holder's claim is released by the kernel"

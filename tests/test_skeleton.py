@@ -11,7 +11,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings as hsettings, strategies as st
 
 import skeletonize_drawing as sk
-from doodlewalk.artifacts import ArtifactError, check_skeleton_tree, read_mask, read_skeleton, write_skeleton
+from doodlewalk.formats import mask_png, skeleton_json
 
 GROUND_TRUTH = Path(__file__).resolve().parents[1] / "study" / "ground_truth"
 SETTINGS = sk.SkeletonSettings()
@@ -166,7 +166,7 @@ def tips(skeleton: dict) -> int:
 
 def assert_valid(skeleton: dict, mask: np.ndarray, settings: sk.SkeletonSettings = SETTINGS) -> None:
     """A tree, joints inside, bones inside for >= 95 %, degrees right, lengths consistent."""
-    check_skeleton_tree(skeleton, "test")
+    skeleton_json.check_tree(skeleton, "test")
     pts = np.array([[j["x"], j["y"]] for j in skeleton["joints"]])
     h, w = mask.shape
     for j in skeleton["joints"]:
@@ -272,10 +272,10 @@ def test_coordinates_are_in_the_full_resolution_frame():
 def test_schema_round_trip_and_same_bytes(tmp_path):
     mask = quadruped()
     one, two = tmp_path / "one.json", tmp_path / "two.json"
-    write_skeleton(one, sk.skeletonize(mask, SETTINGS, "quadruped"))
-    write_skeleton(two, sk.skeletonize(mask.copy(), SETTINGS, "quadruped"))
+    skeleton_json.write(one, sk.skeletonize(mask, SETTINGS, "quadruped"))
+    skeleton_json.write(two, sk.skeletonize(mask.copy(), SETTINGS, "quadruped"))
     assert one.read_bytes() == two.read_bytes()
-    back = read_skeleton(one)
+    back = skeleton_json.read(one)
     assert back["format"] == "doodlewalk.skeleton/1" and back["drawing"] == "quadruped"
     assert back["image"] == {"width": mask.shape[1], "height": mask.shape[0]}
     assert back["pixels_per_metre"] == pytest.approx(mask.any(axis=1).sum() / SETTINGS.character_height_m)
@@ -322,13 +322,14 @@ def test_command_line_and_overlay(tmp_path):
     sprite[..., 2] = 200
     sprite[..., 3] = 255
     cv2.imwrite(str(tmp_path / "sprite.png"), sprite)
-    (tmp_path / "extraction.json").write_text(json.dumps({"sprite_box": [10, 20, 130, 120]}))
+    (tmp_path / "extraction.json").write_text(json.dumps({"status": "accepted", "reason": None, "source": "x.png",
+                                                         "sprite_box": [10, 20, 130, 120], "sprite_scale": 1.0}))
     code = sk.main(["--mask", str(mask_path), "--sprite", str(tmp_path / "sprite.png"),
                     "--extraction", str(tmp_path / "extraction.json"), "--out-skeleton", str(tmp_path / "s.json"),
                     "--out-overlay", str(tmp_path / "o.png"), "--drawing", "stick", "--max-bones", "20"])
     assert code == 0
-    skeleton = read_skeleton(tmp_path / "s.json")
-    assert_valid(skeleton, read_mask(mask_path))
+    skeleton = skeleton_json.read(tmp_path / "s.json")
+    assert_valid(skeleton, mask_png.read(mask_path))
     overlay = cv2.imread(str(tmp_path / "o.png"))
     assert overlay is not None and overlay.shape[2] == 3 and overlay.shape[0] > 100
     assert (overlay[..., 2] > 150).any() and (overlay[..., 0] < 100).any()  # red root bone drawn
@@ -456,7 +457,7 @@ def test_real_masks_give_valid_skeletons(shared_drawings):
     paths = sorted((shared_drawings / "masks").glob("*.png"))
     assert paths
     for path in paths:
-        mask = read_mask(path)
+        mask = mask_png.read(path)
         skeleton = sk.skeletonize(mask, SETTINGS, path.stem.replace("_", "-").lower())
         assert_valid(skeleton, mask)
         assert 2 <= tips(skeleton) <= 10, f"{path.name}: {tips(skeleton)} tips"
@@ -476,10 +477,10 @@ def test_ground_truth_tip_counts():
         pytest.skip(f"no generated ground truth in {GROUND_TRUTH}")
     ok = 0
     for path in items[:40]:
-        mask = read_mask(path)
+        mask = mask_png.read(path)
         truth = json.loads(path.with_suffix(".json").read_text())["n_limb_tips"]
         skeleton = sk.skeletonize(mask, SETTINGS, "gt")
-        check_skeleton_tree(skeleton, "gt")
+        skeleton_json.check_tree(skeleton, "gt")
         ok += abs(tips(skeleton) - truth) <= 1
     assert ok >= 0.9 * len(items[:40]), f"tips within one for {ok} of {len(items[:40])}"
 
@@ -492,5 +493,5 @@ def test_ground_truth_skeletons_are_valid():
     if not items:
         pytest.skip(f"no generated ground truth in {GROUND_TRUTH}")
     for path in items[:40]:
-        mask = read_mask(path)
+        mask = mask_png.read(path)
         assert_valid(sk.skeletonize(mask, SETTINGS, "gt"), mask)

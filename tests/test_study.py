@@ -16,7 +16,8 @@ import plot_examples
 import plot_study
 import summarise_study
 import study_artifacts
-from doodlewalk import artifacts
+from doodlewalk.formats.files import ArtifactError, schema, write_json
+from doodlewalk.formats import mask_png, skeleton_json
 from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, EMOTION_VALENCE, LIKERT_KEYS, QUESTIONS,
                                       REQUIRED_COLUMNS, SATISFACTION, read_responses)
 
@@ -71,11 +72,11 @@ def test_the_generator_reproduces_the_shipped_file():
 
 
 def test_the_schema_names_the_questionnaires_columns():
-    schema = artifacts.schema("questionnaire")
-    assert tuple(schema["required"]) == REQUIRED_COLUMNS
-    assert tuple(schema["properties"]) == COLUMNS
+    document = schema("questionnaire")
+    assert tuple(document["required"]) == REQUIRED_COLUMNS
+    assert tuple(document["properties"]) == COLUMNS
     for key in LIKERT_KEYS:
-        assert tuple(schema["properties"][QUESTIONS[key][0]]["enum"]) == QUESTIONS[key][1]
+        assert tuple(document["properties"][QUESTIONS[key][0]]["enum"]) == QUESTIONS[key][1]
 
 
 # --------------------------------------------------------------------------------------
@@ -213,7 +214,7 @@ def test_a_broken_benchmark_file_is_an_error_naming_it(tmp_path):
     path = tmp_path / "benchmarks" / "find_character" / "a.tsv"
     path.parent.mkdir(parents=True)
     path.write_text("nothing here\n")
-    with pytest.raises(artifacts.ArtifactError, match="a.tsv"):
+    with pytest.raises(ArtifactError, match="a.tsv"):
         summarise_study.read_benchmark_seconds(path)
 
 
@@ -224,7 +225,7 @@ def test_a_broken_benchmark_file_is_an_error_naming_it(tmp_path):
 
 def test_likert_and_word_cloud_figures(tmp_path, shipped):
     path = tmp_path / "responses.json"
-    artifacts.write_json(path, shipped)
+    write_json(path, shipped)
     plot_study.plot_likert(path, tmp_path / "likert.png")
     plot_study.plot_emotions(path, tmp_path / "emotions.png", tmp_path / "emotions.csv")
     assert is_png((tmp_path / "likert.png").read_bytes()) and is_png((tmp_path / "emotions.png").read_bytes())
@@ -260,7 +261,7 @@ def test_fitness_curves_average_seeds_then_drawings(tmp_path):
     assert is_png((tmp_path / "fitness.png").read_bytes())
     assert (tmp_path / "fitness.csv").read_text().splitlines()[1] == "1,1.0000,1.4142,0.2500,0.3536"
     write_genome(tmp_path / "c1.npz", "c", [1, 2], [1, 2])
-    with pytest.raises(artifacts.ArtifactError, match="c1.npz"):
+    with pytest.raises(ArtifactError, match="c1.npz"):
         plot_study.fitness_per_drawing(paths + [tmp_path / "c1.npz"])
 
 
@@ -310,7 +311,7 @@ def test_film_strips_pick_an_example_per_level(tmp_path):
     assert len(frames) == 4 and frames[0].shape == (50, round(100 * 50 / 80), 3) and frames[0].dtype == np.uint8
     assert not np.array_equal(frames[0], frames[-1]), "frames come from different times"
     path = tmp_path / "responses.json"
-    artifacts.write_json(path, {"format": "doodlewalk.responses/1", "responses": responses, "problems": []})
+    write_json(path, {"format": "doodlewalk.responses/1", "responses": responses, "problems": []})
     chosen = plot_examples.plot_satisfaction_examples(path, previews, tmp_path / "strips.png", 5)
     assert [r["drawing"] for r in chosen] == [None, "a", None, None, None]
     assert is_png((tmp_path / "strips.png").read_bytes())
@@ -319,14 +320,14 @@ def test_film_strips_pick_an_example_per_level(tmp_path):
 def test_a_damaged_gif_is_an_error_naming_it(tmp_path):
     path = tmp_path / "preview.gif"
     path.write_bytes(b"GIF89a broken")
-    with pytest.raises(artifacts.ArtifactError, match="preview.gif"):
+    with pytest.raises(ArtifactError, match="preview.gif"):
         plot_examples.read_gif_frames(path, 3)
 
 
 def test_the_glb_skin_is_read_as_written(tmp_path):
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
     skin = plot_examples.read_glb_skin(paths["glb"])
-    skeleton = artifacts.read_skeleton(paths["skeleton"])
+    skeleton = skeleton_json.read(paths["skeleton"])
     bones, weights = study_artifacts.nearest_bone_weights(
         np.array([[float(v) for v in line.split()[1:3]] for line in paths["mesh"].read_text().splitlines()
                   if line.startswith("v ")]), skeleton)
@@ -337,7 +338,7 @@ def test_the_glb_skin_is_read_as_written(tmp_path):
 
 
 def read_obj_privately(path: Path) -> dict:
-    """A private reader of the contract's mesh.obj (until doodlewalk.mesh_format is on main)."""
+    """A private reader of the contract's mesh.obj (until doodlewalk.formats.mesh_obj is on main)."""
     lines = path.read_text().splitlines()
     vertices = np.array([[float(v) for v in line.split()[1:3]] for line in lines if line.startswith("v ")])
     faces = np.array([[int(c.split("/")[0]) - 1 for c in line.split()[1:]] for line in lines
@@ -349,10 +350,10 @@ def test_the_pipeline_figure_from_small_artifacts(tmp_path):
     from doodlewalk import creature
 
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
-    skeleton = artifacts.read_skeleton(paths["skeleton"])
+    skeleton = skeleton_json.read(paths["skeleton"])
     photo, scale = plot_examples.read_photo(paths["photo"])
     figure = plot_examples.pipeline_png(
-        "quadruped", photo, artifacts.read_mask(paths["mask"]), plot_examples.read_sprite(paths["sprite"]),
+        "quadruped", photo, mask_png.read(paths["mask"]), plot_examples.read_sprite(paths["sprite"]),
         [0, 0, photo.shape[1], photo.shape[0]], 1.0, skeleton, creature.plan_creature(skeleton),
         read_obj_privately(paths["mesh"]), plot_examples.read_glb_skin(paths["glb"]),
         plot_examples.read_gif_frames(paths["preview"], 4), scale)
@@ -360,7 +361,7 @@ def test_the_pipeline_figure_from_small_artifacts(tmp_path):
 
 
 def test_the_pipeline_figure_reads_the_artifacts_files(tmp_path):
-    pytest.importorskip("doodlewalk.mesh_format", reason="the mesh stage (doodlewalk.mesh_format) is not merged yet")
+    pytest.importorskip("doodlewalk.formats.mesh_obj", reason="the mesh stage (doodlewalk.formats.mesh_obj) is not merged yet")
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
     plot_examples.plot_pipeline(paths, None, tmp_path / "pipeline.png", 4)
     assert is_png((tmp_path / "pipeline.png").read_bytes())
@@ -390,7 +391,7 @@ def test_figures_and_tables_of_no_responses(tmp_path):
     """Every questionnaire row left out (or none given) still gives figures that say so, not a crash."""
     path = tmp_path / "responses.json"
     problem = {"file": "x.csv", "line": 2, "reason": "missing or empty column 'Drawing'"}
-    artifacts.write_json(path, {"format": "doodlewalk.responses/1", "responses": [], "problems": [problem]})
+    write_json(path, {"format": "doodlewalk.responses/1", "responses": [], "problems": [problem]})
     plot_study.plot_likert(path, tmp_path / "likert.png")
     plot_study.plot_emotions(path, tmp_path / "emotions.png", tmp_path / "emotions.csv")
     summarise_study.summarise_responses(path, tmp_path / "p.csv", tmp_path / "p.md")
@@ -401,12 +402,12 @@ def test_figures_and_tables_of_no_responses(tmp_path):
 
 
 def test_a_glb_of_another_skeleton_is_an_error_naming_both(tmp_path):
-    pytest.importorskip("doodlewalk.mesh_format", reason="the mesh stage (doodlewalk.mesh_format) is not merged yet")
+    pytest.importorskip("doodlewalk.formats.mesh_obj", reason="the mesh stage (doodlewalk.formats.mesh_obj) is not merged yet")
     from doodlewalk import creature
 
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
-    artifacts.write_skeleton(paths["skeleton"], creature.example_skeleton("blob"))
-    with pytest.raises(artifacts.ArtifactError, match="another skeleton"):
+    skeleton_json.write(paths["skeleton"], creature.example_skeleton("blob"))
+    with pytest.raises(ArtifactError, match="another skeleton"):
         plot_examples.plot_pipeline(paths, None, tmp_path / "pipeline.png", 4)
 
 

@@ -13,8 +13,7 @@ import pytest
 import yaml
 from PIL import Image
 
-from doodlewalk import artifacts
-from doodlewalk.mesh_format import read_mesh
+from doodlewalk.formats import mask_png, mesh_obj, motion_json, skeleton_json
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -80,16 +79,16 @@ def test_good_drawings_have_every_artifact(small_run):
     assert len(names) == 2
     for name in names:
         folder = work / "results" / name
-        mask = artifacts.read_mask(folder / "mask.png")
-        skeleton = artifacts.read_skeleton(folder / "skeleton.json")
+        mask = mask_png.read(folder / "mask.png")
+        skeleton = skeleton_json.read(folder / "skeleton.json")
         assert skeleton["image"] == {"width": mask.shape[1], "height": mask.shape[0]}
         for joint in skeleton["joints"]:
             assert mask[int(round(joint["y"])), int(round(joint["x"]))]
         assert (folder / "skeleton.png").stat().st_size > 0
         assert (folder / "fitness.png").stat().st_size > 0
-        motion = artifacts.read_motion(folder / "motion.json")
+        motion = motion_json.read(folder / "motion.json")
         assert [s["seed"] for s in motion["seeds"]] == config["seeds"] and motion["bones"] == len(skeleton["bones"])
-        mesh = read_mesh(folder / "mesh.obj")
+        mesh = mesh_obj.read(folder / "mesh.obj")
         assert mesh["drawing"] == name and len(mesh["triangles"]) > 0
         centres = mesh["vertices_px"][mesh["triangles"]].mean(axis=1)
         assert mask[centres[:, 1].astype(int), centres[:, 0].astype(int)].mean() > 0.95

@@ -17,7 +17,7 @@ from __future__ import annotations
 import os
 from typing import Any
 
-from doodlewalk.artifacts import ArtifactError, read_json
+from doodlewalk.formats.files import ArtifactError, read_json
 
 RESPONSES_FORMAT = "doodlewalk.responses/1"
 

@@ -47,7 +47,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
 import evolve_controller as ec  # noqa: E402
 import nevergrad  # noqa: E402,F401  (imported before timing: its import is no part of either loop)
 from doodlewalk import creature  # noqa: E402
-from doodlewalk.artifacts import read_skeleton  # noqa: E402
+from doodlewalk.formats import skeleton_json  # noqa: E402
 
 _FLOOR: dict = {}
 
@@ -106,7 +106,7 @@ def main(argv):
     parser.add_argument("--pool-fraction", type=float, default=None,
                         help="each process's batch as a fraction of its share (default: the stage's)")
     args = parser.parse_args(argv)
-    skeleton = read_skeleton(args.skeleton) if args.skeleton else creature.example_skeleton("twelve")
+    skeleton = skeleton_json.read(args.skeleton) if args.skeleton else creature.example_skeleton("twelve")
     settings = creature.full_settings({"evolution": {"generations": args.generations, "population": args.population,
                                                      "seconds": args.seconds, "optimizer": args.optimizer}})
     plan = creature.plan_creature(skeleton, settings["physics"])

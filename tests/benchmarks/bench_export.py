@@ -34,7 +34,8 @@ sys.path.insert(0, str(REPO / "scripts"))
 sys.path.insert(0, str(REPO / "tests"))
 
 import export_character as ec  # noqa: E402
-from doodlewalk import artifacts  # noqa: E402
+from doodlewalk.formats.files import read_json, write_bytes  # noqa: E402
+from doodlewalk.formats import skeleton_json  # noqa: E402
 from doodlewalk.skinning import skin_mesh  # noqa: E402
 from drawn_characters import STUDY_DRAWINGS, mesh_document, motion_document, study_character  # noqa: E402
 
@@ -56,11 +57,11 @@ def time_once(character: dict, folder: Path) -> dict[str, float]:
     ec.skin_mesh = timed_skin
     try:
         start = time.perf_counter()
-        skeleton = artifacts.read_skeleton(folder / "skeleton.json")
-        motion = artifacts.read_json(folder / "motion.json")
+        skeleton = skeleton_json.read(folder / "skeleton.json")
+        motion = read_json(folder / "motion.json")
         read = time.perf_counter()
         data = ec.export_character(character["mesh"], skeleton, motion, character["sprite_png"])
-        artifacts.write_bytes(folder / "out.glb", data)
+        write_bytes(folder / "out.glb", data)
         done = time.perf_counter()
     finally:
         ec.skin_mesh = skin_mesh

@@ -33,7 +33,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from doodlewalk import artifacts, gait  # noqa: E402
+from doodlewalk import gait  # noqa: E402
+from doodlewalk.formats.files import figure_png, read_json, write_bytes  # noqa: E402
 from doodlewalk.body_parts import body_parts, part_extents  # noqa: E402
 
 STRIP_FRAMES = 6
@@ -152,8 +153,8 @@ def measure(results: Path, name: str) -> tuple[dict, dict, gait.GaitMeasures] | 
         if not (folder / file).is_file():
             return f"no {file}"
     try:
-        motion = artifacts.read_json(folder / "motion.json")
-        skeleton = artifacts.read_json(folder / "skeleton.json")
+        motion = read_json(folder / "motion.json")
+        skeleton = read_json(folder / "skeleton.json")
         return motion, skeleton, gait.gait_measures(motion, skeleton)
     except (ValueError, KeyError, TypeError, IndexError) as error:
         return f"not measurable ({type(error).__name__}: {error})"
@@ -187,7 +188,7 @@ def main(argv: list[str]) -> int:
         rows.append((name, measures))
         if args.strips:
             figure = strip_figure(name, motion, skeleton, measures, args.pace, args.periodicity)
-            artifacts.write_bytes(args.strips / f"{name}.png", artifacts.figure_png(figure))
+            write_bytes(args.strips / f"{name}.png", figure_png(figure))
 
     limbed = [m for _, m in rows if m.group == gait.LIMBED]
     limbless = [m for _, m in rows if m.group == gait.LIMBLESS]
@@ -221,7 +222,7 @@ def main(argv: list[str]) -> int:
         for name, why in unmeasured:
             table.append(f"| {name} | | | | | | | | | | | {why} | | | |")
         text = "\n".join(table) + "\n\n" + "\n".join(f"- {line.strip()}" for line in summary) + "\n"
-        artifacts.write_bytes(args.out, text.encode("utf-8"))
+        write_bytes(args.out, text.encode("utf-8"))
     return 0
 
 

@@ -29,7 +29,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 
 import choose_motion as cm  # noqa: E402
 import evolve_controller as ec  # noqa: E402
-from doodlewalk.artifacts import read_skeleton  # noqa: E402
+from doodlewalk.formats import genome_npz, skeleton_json  # noqa: E402
 
 
 def settings_from(config_path: Path, overrides: list[str]) -> dict[str, dict]:
@@ -61,7 +61,7 @@ def main(argv: list[str]) -> int:
     print(f"settings: {settings}", flush=True)
     total_seconds, total_steps, evolutions = 0.0, 0, 0
     for path in args.skeletons:
-        skeleton = read_skeleton(path)
+        skeleton = skeleton_json.read(path)
         name = str(skeleton["drawing"])
         folder = out / name
         folder.mkdir(parents=True, exist_ok=True)
@@ -73,7 +73,7 @@ def main(argv: list[str]) -> int:
             seconds = time.perf_counter() - started
             genome_path = folder / f"seed{seed}" / "genome.npz"
             genome_path.parent.mkdir(exist_ok=True)
-            ec.write_genome(genome_path, genome)
+            genome_npz.write(genome_path, genome)
             genome_paths.append(genome_path)
             steps = int(genome["creature_steps"].sum())
             total_seconds, total_steps, evolutions = total_seconds + seconds, total_steps + steps, evolutions + 1

@@ -38,7 +38,8 @@ REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "scripts"))
 
 import triangulate_drawing as td  # noqa: E402
-from doodlewalk import artifacts  # noqa: E402
+from doodlewalk.formats.files import read_json, write_json  # noqa: E402
+from doodlewalk.formats import mask_png  # noqa: E402
 
 SETTINGS = td.MeshSettings()
 SHARED = REPO.parent / "shared" / "drawings"  # as tests/conftest.py finds it
@@ -56,12 +57,12 @@ def run_stage(mask_path: Path, record_path: Path, sprite_path: Path | None, out:
     start, cpu = time.perf_counter(), time.process_time()
     mesh = td.process(mask_path, record_path, sprite_path, out / "mesh.obj", out / "mesh.png", "bench", SETTINGS)
     stage_s, stage_cpu_s = time.perf_counter() - start, time.process_time() - cpu
-    mask = artifacts.read_mask(mask_path)
+    mask = mask_png.read(mask_path)
     start, cpu = time.perf_counter(), time.process_time()
     td.triangulate(mask, SETTINGS)
     mesh_s, mesh_cpu_s = time.perf_counter() - start, time.process_time() - cpu
     start = time.perf_counter()
-    artifacts.read_mask(mask_path)
+    mask_png.read(mask_path)
     read_s = time.perf_counter() - start
     quality = td.mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
     return {"stage_s": stage_s, "stage_cpu_s": stage_cpu_s, "mesh_s": mesh_s, "mesh_cpu_s": mesh_cpu_s,
@@ -82,7 +83,7 @@ def table(title: str, items: list[tuple[str, Path, Path | None, Path | None]]) -
         for name, mask_path, record_path, sprite_path in items:
             if record_path is None:
                 record_path = out / "character.json"
-                artifacts.write_json(record_path, character_record(artifacts.read_mask(mask_path)))
+                write_json(record_path, character_record(mask_png.read(mask_path)))
             row = {"name": name, **run_stage(mask_path, record_path, sprite_path, out)}
             rows.append(row)
             print(f"| {name} | {row['stage_s']:.3f} | {row['stage_cpu_s']:.3f} | {row['mesh_s']:.3f} | "
@@ -119,13 +120,13 @@ def photo_items(photo: Path, folder: Path) -> list[tuple[str, Path, Path | None,
 
         result = extract_drawing.extract(photo, extract_drawing.ExtractionSettings())
         extract_drawing.write_outputs(result, folder / "photo_mask.png", folder / "photo_sprite.png")
-        artifacts.write_json(folder / "photo_character.json", result["record"])
+        write_json(folder / "photo_character.json", result["record"])
         items.append((f"{photo.stem} ({result['mask'].shape[1]}x{result['mask'].shape[0]})", folder / "photo_mask.png",
                       folder / "photo_character.json", folder / "photo_sprite.png"))
     truth = REPO / "study" / "ground_truth" / "03_quadruped_marker.png"
     if truth.exists():
         big = cv2.resize(cv2.imread(str(truth), cv2.IMREAD_GRAYSCALE), (4032, 3024), interpolation=cv2.INTER_LINEAR)
-        artifacts.write_mask(folder / "big_mask.png", big > 127)
+        mask_png.write(folder / "big_mask.png", big > 127)
         items.append(("03_quadruped_marker upscaled (4032x3024)", folder / "big_mask.png", None, None))
     return items
 
@@ -144,7 +145,7 @@ def main(argv: list[str]) -> int:
     pipeline = []
     for mask in sorted(args.results.glob("*/mask.png")):
         record = mask.parent / "character.json"
-        if record.exists() and "sprite_scale" in artifacts.read_json(record):
+        if record.exists() and "sprite_scale" in read_json(record):
             sprite = mask.parent / "sprite.png"
             pipeline.append((mask.parent.name, mask, record, sprite if sprite.exists() else None))
     table(f"pipeline masks ({args.results})", pipeline)

@@ -21,7 +21,8 @@ REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "scripts"))
 
 import choose_motion  # noqa: E402
-from doodlewalk import artifacts, creature  # noqa: E402
+from doodlewalk import creature  # noqa: E402
+from doodlewalk.formats import motion_json, skeleton_json  # noqa: E402
 
 
 def loop_measures(motion: dict, skeleton: dict) -> dict:
@@ -111,8 +112,8 @@ def main(argv):
     args = parser.parse_args(argv)
     print("drawing | seed | loop frames | cycles | period s | seam error rad | one frame's change rad | ratio")
     for path in sorted(args.results.glob("*/motion.json")):
-        motion = artifacts.read_motion(path)
-        skeleton = artifacts.read_skeleton(path.with_name("skeleton.json"))
+        motion = motion_json.read(path)
+        skeleton = skeleton_json.read(path.with_name("skeleton.json"))
         measures = loop_measures(motion, skeleton)
         loop = motion["loop"]
         ratio = loop["seam_error"] / max(measures["frame_step"], 1e-9)

@@ -35,7 +35,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 
 import evolve_controller as ec  # noqa: E402
 from doodlewalk import creature  # noqa: E402
-from doodlewalk.artifacts import read_skeleton  # noqa: E402
+from doodlewalk.formats import skeleton_json  # noqa: E402
 
 LIMB_PARTS = {"arm", "leg", "wing"}
 
@@ -83,7 +83,7 @@ def main(argv):
     rows = []
     started = time.perf_counter()
     for path in paths:
-        skeleton = read_skeleton(path)
+        skeleton = skeleton_json.read(path)
         plan = creature.plan_creature(skeleton, full["physics"])
         limbs = limb_count(skeleton, Path(args.ground_truth))
         results = []

@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
 
 import evolve_controller as ec  # noqa: E402
 from doodlewalk import creature  # noqa: E402
-from doodlewalk.artifacts import read_skeleton  # noqa: E402
+from doodlewalk.formats import skeleton_json  # noqa: E402
 
 
 def main(argv):
@@ -41,7 +41,7 @@ def main(argv):
     parser.add_argument("--out", help="also write the table to this file")
     args = parser.parse_args(argv)
     if args.skeletons:
-        skeletons = [read_skeleton(path) for path in args.skeletons]
+        skeletons = [skeleton_json.read(path) for path in args.skeletons]
     else:
         skeletons = [creature.example_skeleton(kind) for kind in ("stick", "quadruped", "twelve", "blob")]
     report = [g for g in args.report if g <= args.generations]

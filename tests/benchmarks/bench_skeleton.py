@@ -34,7 +34,7 @@ sys.path.insert(0, str(REPO / "scripts"))
 sys.path.insert(0, str(REPO / "tests"))
 
 import skeletonize_drawing as sk  # noqa: E402
-from doodlewalk.artifacts import read_mask  # noqa: E402
+from doodlewalk.formats import mask_png  # noqa: E402
 
 SETTINGS = sk.SkeletonSettings()
 
@@ -42,7 +42,7 @@ SETTINGS = sk.SkeletonSettings()
 def timed(path: Path) -> tuple[dict, float, float]:
     """Skeleton of the mask PNG at ``path``; total and read-only time in ms."""
     start = time.perf_counter()
-    mask = read_mask(path)
+    mask = mask_png.read(path)
     read_ms = 1000 * (time.perf_counter() - start)
     skeleton = sk.skeletonize(mask, SETTINGS, "bench")
     return skeleton, 1000 * (time.perf_counter() - start), read_ms
@@ -77,7 +77,7 @@ def table(title: str, items: list[tuple[str, Path, int]]) -> None:
         skeleton, ms, _ = timed(path)
         found = tips(skeleton)
         ok = abs(found - truth) <= 1
-        out, bad_len = violations(skeleton, read_mask(path))
+        out, bad_len = violations(skeleton, mask_png.read(path))
         rows.append(ok), times.append(ms), outs.append(out), lens.append(bad_len)
         print(f"{name:32s} {truth:4d} {found:5d} {'yes' if ok else 'NO':>3s} {len(skeleton['bones']):5d} "
               f"{out:3d} {bad_len:3d} {ms:7.1f}")
@@ -108,7 +108,7 @@ def main(argv: list[str]) -> int:
         print(f"(no ground truth in {folder})")
 
     source = items[0] if items else None
-    mask = read_mask(source) if source else __import__("test_skeleton").stick_figure()
+    mask = mask_png.read(source) if source else __import__("test_skeleton").stick_figure()
     ys, xs = np.nonzero(mask)
     crop = mask[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1].astype(np.uint8) * 255
     scale = min(2800 / crop.shape[0], 3800 / crop.shape[1])

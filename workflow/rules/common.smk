@@ -10,9 +10,9 @@ from snakemake.utils import validate
 
 sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
 
-from doodlewalk.artifacts import read_json  # noqa: E402
-from doodlewalk.drawings import DrawingsError, find_drawings  # noqa: E402
-from doodlewalk.run_lock import claim_directory  # noqa: E402
+from doodlewalk.formats import character_json  # noqa: E402
+from doodlewalk.workflow.drawings import DrawingsError, find_drawings  # noqa: E402
+from doodlewalk.workflow.run_lock import claim_directory  # noqa: E402
 
 validate(config, "../schemas/config.schema.yaml")
 
@@ -107,7 +107,7 @@ def accepted_drawings(wildcards):
     accepted = []
     for name in DRAWINGS:
         record = checkpoints.find_character.get(drawing=name).output.record
-        if read_json(record)["status"] == "accepted":
+        if character_json.is_accepted(record):
             accepted.append(name)
     return accepted
 

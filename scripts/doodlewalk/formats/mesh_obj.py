@@ -26,12 +26,12 @@ from pathlib import Path
 
 import numpy as np
 
-from doodlewalk.artifacts import ArtifactError, write_bytes
+from doodlewalk.formats.files import ArtifactError, write_bytes
 
-MESH_FORMAT = "doodlewalk.mesh/1"
+FORMAT = "doodlewalk.mesh/1"
 
 
-def write_mesh(path, vertices_px, uv, triangles, drawing: str, texture_size) -> None:
+def write(path, vertices_px, uv, triangles, drawing: str, texture_size) -> None:
     """Write a mesh atomically as ``doodlewalk.mesh/1`` OBJ text.
 
     ``vertices_px`` (V, 2) pixels, ``uv`` (V, 2) texture coordinates (OBJ's v
@@ -53,7 +53,7 @@ def write_mesh(path, vertices_px, uv, triangles, drawing: str, texture_size) -> 
         raise ValueError(f"{path}: the drawing name must be one line")
     width, height = (int(v) for v in texture_size)
     lines = [
-        f"# {MESH_FORMAT}",
+        f"# {FORMAT}",
         f"# drawing {drawing}",
         f"# texture sprite.png {width} {height}",
         f"# vertices {len(vertices_px)} triangles {len(triangles)}",
@@ -65,7 +65,7 @@ def write_mesh(path, vertices_px, uv, triangles, drawing: str, texture_size) -> 
     write_bytes(path, ("\n".join(lines) + "\n").encode("utf-8"))
 
 
-def read_mesh(path: str | os.PathLike) -> dict:
+def read(path: str | os.PathLike) -> dict:
     """Read a ``doodlewalk.mesh/1`` OBJ.
 
     Returns ``dict(vertices_px (V, 2) float, uv (V, 2) float, triangles (T, 3)
@@ -77,8 +77,8 @@ def read_mesh(path: str | os.PathLike) -> dict:
     except (OSError, UnicodeDecodeError) as error:
         raise ArtifactError(f"{path}: not a readable mesh file ({error})") from error
     lines = text.splitlines()
-    if not lines or lines[0].strip() != f"# {MESH_FORMAT}":
-        raise ArtifactError(f"{path}: not a {MESH_FORMAT} file (first line must be '# {MESH_FORMAT}')")
+    if not lines or lines[0].strip() != f"# {FORMAT}":
+        raise ArtifactError(f"{path}: not a {FORMAT} file (first line must be '# {FORMAT}')")
     drawing, texture_size, counts = None, None, None
     vertices, uv, triangles = [], [], []
     try:

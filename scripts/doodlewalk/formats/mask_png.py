@@ -1,0 +1,28 @@
+"""``mask.png``: the character's silhouette, an 8-bit PNG of 0 (paper) and 255 (character)."""
+
+from __future__ import annotations
+
+import os
+
+import cv2
+import numpy as np
+
+from doodlewalk.formats.files import ArtifactError, write_png
+
+
+def write(path: str | os.PathLike, mask: np.ndarray) -> None:
+    """Write a boolean mask as an 8-bit PNG with values 0 and 255.
+
+    No PNG filter and fast compression: a two-valued mask does not compress
+    better with filters, and writing a 12-megapixel one takes 12 ms instead of 58.
+    """
+    write_png(path, np.where(mask, 255, 0).astype(np.uint8), level=1, png_filter=cv2.IMWRITE_PNG_FILTER_NONE)
+
+
+def read(path: str | os.PathLike) -> np.ndarray:
+    """Read a mask PNG written by :func:`write` as a boolean array (rows, columns)."""
+    image = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if image is None or image.ndim != 2:
+        raise ArtifactError(f"{path}: not a single-channel mask PNG")
+    return image > 127
+

@@ -1,0 +1,1 @@
+"""Workflow support, the top layer: drawing discovery, the run lock and the stage scripts' entry point."""
