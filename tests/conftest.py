@@ -1,16 +1,11 @@
-"""Shared pytest set-up: stage scripts and the doodlewalk package live in scripts/."""
+"""Shared pytest set-up (pyproject.toml puts scripts/ and tests/ on the import path)."""
 
-import sys
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-SCRIPTS = REPO / "scripts"
 SHARED_DRAWINGS = REPO.parent / "shared" / "drawings"
-
-if str(SCRIPTS) not in sys.path:
-    sys.path.insert(0, str(SCRIPTS))
 
 
 @pytest.fixture(scope="session")

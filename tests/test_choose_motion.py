@@ -19,7 +19,7 @@ from doodlewalk import creature
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.formats import genome_npz, motion_json, skeleton_json
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 FPS = 30.0
 

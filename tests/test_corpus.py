@@ -4,7 +4,6 @@ import csv
 import io
 import json
 import re
-from pathlib import Path
 
 import cv2
 import numpy as np
@@ -13,7 +12,7 @@ from PIL import Image, ImageOps
 
 import make_corpus as mc
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 DRAWINGS = REPO / "study" / "drawings"
 TRUTH = REPO / "study" / "ground_truth"
 SMALL = (360, 480)          # (height, width) px: small canvases keep the tests fast

@@ -8,7 +8,7 @@ import pytest
 
 import export_character as ec
 from doodlewalk.formats.files import ArtifactError
-from drawn_characters import mesh_document, motion_document, read_obj, stick_character, write_obj
+from support.drawn_characters import mesh_document, motion_document, read_obj, stick_character, write_obj
 
 COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 DTYPES = {5126: np.float32, 5121: np.uint8, 5123: np.uint16, 5125: np.uint32}

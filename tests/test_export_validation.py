@@ -21,11 +21,11 @@ import numpy as np
 import pytest
 
 import export_character as ec
-from drawn_characters import mesh_document, motion_document, stick_character, study_character
+from support.drawn_characters import mesh_document, motion_document, stick_character, study_character
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 NODE_PREFIX = REPO / ".cache" / "node"
-BROWSER_FILES = Path(__file__).resolve().parent / "browser"
+BROWSER_FILES = REPO / "tests" / "support" / "browser"
 NPM_PACKAGES = {"gltf-validator": "2.0.0-dev.3.10", "three": "0.187.0", "playwright-core": "1.66.0"}
 CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
 MAGENTA = np.array([255, 0, 255])  # the page's background (RGB)

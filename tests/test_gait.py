@@ -6,7 +6,6 @@ import json
 import re
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,7 +14,7 @@ from doodlewalk import creature, gait
 from doodlewalk.formats import motion_json
 from doodlewalk.body_parts import body_parts, limb_chains, part_extents
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 GAIT_REFERENCE = REPO.parent / "shared" / "reference" / "gait_measures.py"
 BENCH = REPO / "tests" / "benchmarks" / "bench_gait.py"
 FPS = 10.0

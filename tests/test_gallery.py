@@ -17,7 +17,7 @@ import pytest
 import build_gallery
 from doodlewalk.formats.files import ArtifactError
 import render_preview as rp
-import skinned_strip as strip
+from support import skinned_strip as strip
 
 ACCEPTED = ["02_person_marker", "zoe_s_cat"]
 REFUSED = {"blank": "blank.png: the page is blank (no ink found)", "empty": "empty.png: the file is empty"}

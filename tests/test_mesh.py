@@ -14,7 +14,7 @@ import triangulate_drawing as td
 from doodlewalk.formats.files import ArtifactError, write_json
 from doodlewalk.formats import mask_png, mesh_obj
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 TRUTH = REPO / "study" / "ground_truth"
 SETTINGS = td.MeshSettings()
 

@@ -10,7 +10,7 @@ from hypothesis import assume, given, settings as hypothesis_settings, strategie
 from PIL import Image
 
 import render_preview as rp
-import skinned_strip as strip
+from support import skinned_strip as strip
 from doodlewalk.formats.files import ArtifactError
 
 SMALL = rp.PreviewSettings(width_px=240, height_px=180)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import cv2
 import numpy as np
@@ -13,7 +12,8 @@ from hypothesis import HealthCheck, given, settings as hsettings, strategies as 
 import skeletonize_drawing as sk
 from doodlewalk.formats import mask_png, skeleton_json
 
-GROUND_TRUTH = Path(__file__).resolve().parents[1] / "study" / "ground_truth"
+from support import REPO  # noqa: E402
+GROUND_TRUTH = REPO / "study" / "ground_truth"
 SETTINGS = sk.SkeletonSettings()
 
 

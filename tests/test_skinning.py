@@ -16,7 +16,7 @@ from doodlewalk.skinning import (
     skin_mesh,
     walking_distances,
 )
-from drawn_characters import grid_mesh
+from support.drawn_characters import grid_mesh
 
 
 def bone_arrays(skeleton):

@@ -15,13 +15,13 @@ import make_responses
 import plot_examples
 import plot_study
 import summarise_study
-import study_artifacts
+from support import study_artifacts
 from doodlewalk.formats.files import ArtifactError, schema, write_json
 from doodlewalk.formats import mask_png, skeleton_json
 from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, EMOTION_VALENCE, LIKERT_KEYS, QUESTIONS,
                                       REQUIRED_COLUMNS, SATISFACTION, read_responses)
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 SHIPPED = sorted((REPO / "study" / "responses").glob("*.csv"))
 DRAWINGS = check_responses.drawing_names(REPO / "study" / "drawings")
 

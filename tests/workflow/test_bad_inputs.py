@@ -17,11 +17,11 @@ import numpy as np
 import pytest
 import yaml
 
-import bad_inputs as bad
+from support import bad_inputs as bad
 from doodlewalk.formats.files import read_json
 from doodlewalk.formats import mask_png, skeleton_json
 from doodlewalk.workflow.drawings import drawing_name
-from workflow_harness import copy_corpus, fresh_copy, nothing_left_to_do, snakemake, write_config
+from support.workflow_harness import copy_corpus, fresh_copy, nothing_left_to_do, snakemake, write_config
 
 pytestmark = pytest.mark.slow
 

@@ -20,7 +20,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 PROFILE = REPO / "config" / "profiles" / "slurm"
 RULES = sorted((REPO / "workflow" / "rules").glob("*.smk"))

@@ -167,7 +167,8 @@ def stick_character(scale: int = 2) -> dict:
             "sprite_scale": 1.0, "sprite_size": (box[2] - box[0], box[3] - box[1])}
 
 
-STUDY_DRAWINGS = Path(__file__).resolve().parents[1] / "study" / "drawings"
+from support import REPO  # noqa: E402
+STUDY_DRAWINGS = REPO / "study" / "drawings"
 
 
 def study_character(name: str, folder: Path, cells_per_side: int = 60, photo: Path | None = None) -> dict:

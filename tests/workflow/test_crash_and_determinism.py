@@ -16,7 +16,7 @@ import shutil
 import numpy as np
 import pytest
 
-from workflow_harness import (artifacts, copy_corpus, differences, fresh_copy, nothing_left_to_do, run_and_kill,
+from support.workflow_harness import (artifacts, copy_corpus, differences, fresh_copy, nothing_left_to_do, run_and_kill,
                               snakemake, write_config)
 
 pytestmark = pytest.mark.slow

@@ -8,12 +8,11 @@ so the suite stays fast.
 import io
 import struct
 import zlib
-from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw
 
-from workflow_harness import CORPUS
+from support.workflow_harness import CORPUS
 
 GOOD = "03_quadruped_marker"
 """The corpus drawing the accepted variants are made from."""

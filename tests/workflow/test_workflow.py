@@ -15,7 +15,7 @@ from PIL import Image
 
 from doodlewalk.formats import mask_png, mesh_obj, motion_json, skeleton_json
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 
 pytestmark = pytest.mark.slow

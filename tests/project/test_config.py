@@ -1,7 +1,6 @@
 """The config schema, the configs and the code agree on every key and default."""
 
 import dataclasses
-from pathlib import Path
 
 import jsonschema
 import pytest
@@ -15,7 +14,7 @@ import skeletonize_drawing
 import triangulate_drawing
 from doodlewalk import creature, questionnaire, skinning
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
 PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 

@@ -17,7 +17,7 @@ from typing import Callable
 
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
+from support import REPO  # noqa: E402
 BIN = Path(sys.executable).parent
 CORPUS = REPO / "study" / "drawings"
 # Used when the repository is not a git checkout: what the workflow runs from.
