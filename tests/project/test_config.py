@@ -13,6 +13,7 @@ import render_preview
 import skeletonize_drawing
 import triangulate_drawing
 from doodlewalk import creature, questionnaire, skinning
+from doodlewalk.workflow import config_reference
 
 from support import REPO  # noqa: E402
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -69,40 +70,14 @@ def test_every_shipped_config_is_valid(config_file):
     jsonschema.Draft202012Validator(SCHEMA).validate(document)
 
 
-def _cell(value):
-    if isinstance(value, bool):
-        return str(value).lower()
-    if isinstance(value, float):
-        return f"{value:g}"
-    if value is None:
-        return "null"
-    if isinstance(value, (list, dict)):
-        return "`" + yaml.safe_dump(value, default_flow_style=True).strip() + "`"
-    return str(value)
+def test_the_config_reference_is_generated_from_the_schema():
+    """config/README.md is exactly what doodlewalk.workflow.config_reference makes of the schema."""
+    expected = config_reference.page(SCHEMA)
+    assert (REPO / "config" / "README.md").read_text(encoding="utf-8") == expected, (
+        "config/README.md is stale: PYTHONPATH=scripts python -m doodlewalk.workflow.config_reference > config/README.md")
 
 
-def config_rows():
-    """(key, default, description) of every config key, sections flattened as ``section.key``."""
-    for key, spec in SCHEMA["properties"].items():
-        if spec.get("type") == "object":
-            for sub, sub_spec in spec["properties"].items():
-                yield f"{key}.{sub}", _cell(sub_spec["default"]), " ".join(sub_spec["description"].split())
-        else:
-            yield key, _cell(spec["default"]), " ".join(spec["description"].split())
-
-
-def config_table() -> str:
-    """The README's configuration table (print it with ``python tests/test_config.py``)."""
-    lines = ["| key | default | meaning |", "|---|---|---|"]
-    lines += [f"| `{key}` | {default} | {text} |" for key, default, text in config_rows()]
-    return "\n".join(lines)
-
-
-def test_the_readme_describes_every_config_key_with_its_default():
-    readme = (REPO / "README.md").read_text()
-    for key, default, _ in config_rows():
-        assert f"| `{key}` | {default} |" in readme, f"README's table is missing or stale for {key}"
-
-
-if __name__ == "__main__":
-    print(config_table())
+def test_the_config_reference_lists_every_key_with_its_default():
+    reference = (REPO / "config" / "README.md").read_text(encoding="utf-8")
+    for _, key, default, _ in config_reference.rows(SCHEMA):
+        assert f"| `{key}` | {default} |" in reference, key
