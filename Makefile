@@ -2,7 +2,9 @@
 # it is missing or older than the lock file.
 #   make reproduce   the paper's setting: every drawing, five seeds (snakemake -j2)
 #   make demo        a small configuration that finishes in a few minutes
+#   make animate DRAWINGS=path   the characters of your own folder of photos (no study)
 #   make test        formatting, lint, dry-run and the test suite
+#   make test-fast   the unit tests only (the inner loop, under two minutes)
 #   make report      results/report.html: the study's figures and tables, captioned
 #   make measure     make reproduce under /usr/bin/time -v (wall time, largest process's peak memory)
 #   make reference   copy the study's figures and tables of a finished run into study/reference/
@@ -14,7 +16,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JOBS ?= 2
 
-.PHONY: setup reproduce measure demo test report reference benchmark lock clean
+.PHONY: setup reproduce measure demo animate test test-fast report reference benchmark lock clean
 
 setup: $(STAMP)
 
@@ -28,6 +30,11 @@ reproduce: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS) --configfile config/demo.yaml
+
+# A folder of your own photos: every character (results/<name>/, results/index.html), no study.
+animate: $(STAMP)
+	@test -n "$(DRAWINGS)" || { echo "usage: make animate DRAWINGS=path/to/photos"; exit 2; }
+	$(BIN)/snakemake -j$(JOBS) --config drawings="$(abspath $(DRAWINGS))" -- characters
 
 # Wall time of the whole run, and the peak resident memory of its largest single process
 # (GNU time reports the largest child, not the sum of jobs running at once: the per-job peaks
@@ -61,6 +68,9 @@ test: $(STAMP)
 	$(BIN)/snakemake --lint
 	$(BIN)/snakemake -n --quiet rules
 	$(BIN)/python -m pytest
+
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not slow" tests/unit tests/project
 
 benchmark: $(STAMP)
 	$(BIN)/python tests/benchmarks/bench_extraction.py

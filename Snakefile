@@ -31,3 +31,11 @@ rule all:
         study_targets,
         study_drawing_targets,
         "results/drawings.tsv",
+
+
+# Only the characters (every artifact of every accepted drawing, the gallery and the drawings
+# table), without the study: `make animate DRAWINGS=path/to/photos`.
+rule characters:
+    input:
+        final_targets,
+        "results/drawings.tsv",
