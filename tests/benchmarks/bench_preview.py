@@ -1,42 +1,46 @@
 """Benchmark of the preview: seconds per drawing to turn a GLB into preview.gif and preview.mp4.
 
-Usage: .venv/bin/python tests/benchmarks/bench_preview.py [GLB ...] [--results DIR] [--repeat N]
+Usage: PYTHONPATH=scripts:tests .venv/bin/python tests/benchmarks/bench_preview.py [GLB ...]
+[--results DIR] [--repeat N]
 
-Times ``render_preview.render_preview`` (read the GLB, skin and draw one loop, encode the GIF and
-the MP4) on every GLB given, or on every ``DIR/*/*.glb`` (``--results`` defaults to the repository's
-``results/``), writing into a temporary folder, and prints per drawing the vertices, triangles,
-frames and the seconds of each step, then the mean and the worst total. It also times starting an
-interpreter that imports the stage (what a Snakemake job adds), and renders the three-bone strip of
-tests/skinned_strip.py as a baseline measured in the same run. The target is 5 s per drawing.
+Times the steps of ``doodlewalk.preview.render.render_preview`` (read the GLB, skin and draw one
+loop, encode the GIF and the MP4) on every GLB given, or on every ``DIR/*/*.glb`` (``--results``
+defaults to the repository's ``results/``), writing into a temporary folder, and prints per
+drawing the vertices, triangles, frames and the seconds of each step, then the mean and the worst
+total. It also times starting an interpreter that imports the stage script (what a Snakemake job
+adds), and renders the three-bone strip of tests/support/skinned_strip.py as a baseline measured
+in the same run. The target is 5 s per drawing.
 Not a test: it asserts nothing.
 """
 
 import argparse
+import os
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
-sys.path.insert(0, str(REPO / "tests"))
+from doodlewalk.formats.files import write_bytes
+from doodlewalk.preview.encode import encode_gif, write_mp4
+from doodlewalk.preview.frames import mp4_loops, render_frames
+from doodlewalk.preview.gltf_scene import read_character
+from doodlewalk.preview.raster import page_colours
+from doodlewalk.preview.settings import PreviewSettings
+from support import REPO, skinned_strip
 
-import render_preview as rp  # noqa: E402
-import skinned_strip  # noqa: E402
 
-
-def time_one(glb: Path, folder: Path, settings: rp.PreviewSettings) -> dict:
+def time_one(glb: Path, folder: Path, settings: PreviewSettings) -> dict:
     """Seconds of each step of one preview (best of the repeats is taken by the caller)."""
     started = time.perf_counter()
-    character = rp.read_character(glb)
+    character = read_character(glb)
     read = time.perf_counter()
-    frames, _, _ = rp.render_frames(character, settings)
+    frames, _, _ = render_frames(character, settings)
     drawn = time.perf_counter()
-    rp.write_bytes(folder / "preview.gif", rp.encode_gif(frames, settings.fps, list(rp.page_colours(settings))))
+    write_bytes(folder / "preview.gif", encode_gif(frames, settings.fps, list(page_colours(settings))))
     gif = time.perf_counter()
-    loops = rp.mp4_loops(character.period_s, settings)
-    rp.write_mp4(folder / "preview.mp4", frames, settings.fps, settings.mp4_crf, repeats=loops)
+    loops = mp4_loops(character.period_s, settings)
+    write_mp4(folder / "preview.mp4", frames, settings.fps, settings.mp4_crf, repeats=loops)
     done = time.perf_counter()
     return {"vertices": len(character.positions), "triangles": len(character.triangles), "frames": len(frames),
             "mp4_frames": len(frames) * loops, "read": read - started, "draw": drawn - read, "gif": gif - drawn,
@@ -50,11 +54,11 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--repeat", type=int, default=1, help="runs per drawing; the fastest is reported")
     args = parser.parse_args(argv)
     glbs = args.glbs or sorted(args.results.glob("*/*.glb"))
-    settings = rp.PreviewSettings()
+    settings = PreviewSettings()
 
-    command = [sys.executable, "-c", f"import sys; sys.path.insert(0, {str(REPO / 'scripts')!r}); import render_preview"]
+    command = [sys.executable, "-c", "import render_preview"]
     started = time.perf_counter()
-    subprocess.run(command, check=True)
+    subprocess.run(command, check=True, env={**os.environ, "PYTHONPATH": str(REPO / "scripts")})
     startup = time.perf_counter() - started
 
     with tempfile.TemporaryDirectory() as temporary:

@@ -9,10 +9,10 @@ import yaml
 import choose_motion
 import export_character
 import extract_drawing
-import render_preview
 import skeletonize_drawing
 import triangulate_drawing
 from doodlewalk import creature, questionnaire, skinning
+from doodlewalk.preview.settings import PreviewSettings
 
 from support import REPO  # noqa: E402
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -38,7 +38,7 @@ def dataclass_defaults(cls):
         ("motion", dataclass_defaults(choose_motion.MotionSettings)),
         ("skinning", dataclass_defaults(skinning.SkinningSettings)),
         ("export", dataclass_defaults(export_character.ExportSettings)),
-        ("preview", dataclass_defaults(render_preview.PreviewSettings)),
+        ("preview", dataclass_defaults(PreviewSettings)),
         ("study", questionnaire.DEFAULT_STUDY),
     ],
 )

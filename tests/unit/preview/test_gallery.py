@@ -14,9 +14,10 @@ import cv2
 import numpy as np
 import pytest
 
-import build_gallery
 from doodlewalk.formats.files import ArtifactError
-import render_preview as rp
+from doodlewalk.preview.gallery import build_gallery
+from doodlewalk.preview.render import render_preview
+from doodlewalk.preview.settings import PreviewSettings
 from support import skinned_strip as strip
 
 ACCEPTED = ["02_person_marker", "zoe_s_cat"]
@@ -44,13 +45,13 @@ def results(tmp_path_factory):
     """A results folder with two accepted drawings (real previews of the strip GLB) and two refused."""
     folder = tmp_path_factory.mktemp("results")
     glb = strip.build_strip_glb()
-    settings = rp.PreviewSettings(width_px=160, height_px=120, loops=1)
+    settings = PreviewSettings(width_px=160, height_px=120, loops=1)
     rows = ["drawing\tsource\tstatus\treason"]
     for index, drawing in enumerate(ACCEPTED):
         own = folder / drawing
         own.mkdir()
         (own / f"{drawing}.glb").write_bytes(glb)
-        rp.render_preview(own / f"{drawing}.glb", own / "preview.gif", own / "preview.mp4", settings)
+        render_preview(own / f"{drawing}.glb", own / "preview.gif", own / "preview.mp4", settings)
         (own / "motion.json").write_text(json.dumps(motion_document(drawing, chosen=1 + index)))
         picture = np.full((40, 30, 3), 200, np.uint8)
         for name in ("mask.png", "skeleton.png", "mesh.png", "sprite.png"):
@@ -61,7 +62,7 @@ def results(tmp_path_factory):
         (folder / drawing).mkdir()
         rows.append(f"{drawing}\tstudy/drawings/{drawing}.png\trefused\t{reason}")
     (folder / "drawings.tsv").write_text("\n".join(rows) + "\n")
-    build_gallery.build_gallery(folder / "drawings.tsv", folder / "index.html")
+    build_gallery(folder / "drawings.tsv", folder / "index.html")
     return folder
 
 
@@ -127,7 +128,7 @@ def test_a_drawing_without_motion_yet_is_shown_without_scores(results, tmp_path)
     table = tmp_path / "drawings.tsv"
     table.write_text("drawing\tsource\tstatus\treason\nlonely\tx.jpg\taccepted\t\n")
     (tmp_path / "lonely").mkdir()
-    build_gallery.build_gallery(table, tmp_path / "index.html")
+    build_gallery(table, tmp_path / "index.html")
     page = (tmp_path / "index.html").read_text(encoding="utf-8")
     assert "<h2>lonely</h2>" in page and "No motion chosen yet." in page
     assert "<img" not in page and "lonely/" not in page, "no links to files that do not exist"
@@ -135,7 +136,7 @@ def test_a_drawing_without_motion_yet_is_shown_without_scores(results, tmp_path)
 
 def test_the_same_inputs_give_the_same_page(results, tmp_path):
     again = results / "again.html"
-    build_gallery.build_gallery(results / "drawings.tsv", again)
+    build_gallery(results / "drawings.tsv", again)
     assert again.read_bytes() == (results / "index.html").read_bytes()
     again.unlink()
 
@@ -145,7 +146,7 @@ def test_a_broken_motion_is_an_error_naming_it(tmp_path):
     (tmp_path / "x" / "motion.json").write_text(json.dumps(motion_document("x", chosen=7)))
     (tmp_path / "drawings.tsv").write_text("drawing\tsource\tstatus\treason\nx\tx.jpg\taccepted\t\n")
     with pytest.raises(ArtifactError, match="motion.json"):
-        build_gallery.build_gallery(tmp_path / "drawings.tsv", tmp_path / "index.html")
+        build_gallery(tmp_path / "drawings.tsv", tmp_path / "index.html")
     assert not (tmp_path / "index.html").exists()
 
 

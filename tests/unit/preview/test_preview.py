@@ -1,4 +1,4 @@
-"""The preview renderer, on a small skinned, animated, textured GLB built in tests/skinned_strip.py."""
+"""The preview renderer, on a small skinned, animated, textured GLB built in tests/support/skinned_strip.py."""
 
 import dataclasses
 import math
@@ -9,11 +9,19 @@ import pytest
 from hypothesis import assume, given, settings as hypothesis_settings, strategies as st
 from PIL import Image
 
-import render_preview as rp
-from support import skinned_strip as strip
 from doodlewalk.formats.files import ArtifactError
+from doodlewalk.preview.animation import slerp
+from doodlewalk.preview.camera import Camera, ground_spacing_m
+from doodlewalk.preview.encode import write_mp4
+from doodlewalk.preview.frames import frames_per_loop, loop_times, mp4_loops, render_frames, render_rest_pose
+from doodlewalk.preview.gltf_scene import read_character
+from doodlewalk.preview.raster import barycentric_affines, page_colours, parse_colour
+from doodlewalk.preview.render import render_preview
+from doodlewalk.preview.scene import draw_order, node_globals, skin_vertices
+from doodlewalk.preview.settings import PreviewSettings
+from support import skinned_strip as strip
 
-SMALL = rp.PreviewSettings(width_px=240, height_px=180)
+SMALL = PreviewSettings(width_px=240, height_px=180)
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +33,7 @@ def strip_glb(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def character(strip_glb):
-    return rp.read_character(strip_glb)
+    return read_character(strip_glb)
 
 
 def pixel(image, camera, xy_m, time_s=0.0):
@@ -55,7 +63,7 @@ def test_reads_mesh_skin_animation_and_loop(character):
 def test_without_extras_the_period_and_loop_distance_come_from_the_keys(tmp_path):
     path = tmp_path / "plain.glb"
     path.write_bytes(strip.build_strip_glb(extras=False))
-    character = rp.read_character(path)
+    character = read_character(path)
     assert character.period_s == pytest.approx(strip.PERIOD_S)
     np.testing.assert_allclose(character.loop_offset_m, [strip.LOOP_DISTANCE_M, 0, 0], atol=1e-6)
 
@@ -64,33 +72,33 @@ def test_without_extras_the_period_and_loop_distance_come_from_the_keys(tmp_path
 def test_a_clip_whose_last_key_is_the_next_loops_first_plays_without_a_hold(tmp_path, extras):
     path = tmp_path / "closed.glb"
     path.write_bytes(strip.build_strip_glb(extras=extras, closed=True))
-    closed = rp.read_character(path)
+    closed = read_character(path)
     assert closed.period_s == pytest.approx(strip.PERIOD_S)
     np.testing.assert_allclose(closed.loop_offset_m, [strip.LOOP_DISTANCE_M, 0, 0], atol=1e-6)
     # 0.9 s lies between the keys at 0.75 s (pi / 4) and 1 s (back to 0): 40 % of pi / 4 is left.
     for loop in (0, 1):
-        globals_ = rp.node_globals(closed, np.array([loop * strip.PERIOD_S + 0.9]))[0]
+        globals_ = node_globals(closed, np.array([loop * strip.PERIOD_S + 0.9]))[0]
         assert math.atan2(globals_[2][1, 0], globals_[2][0, 0]) == pytest.approx(0.4 * math.pi / 4, abs=1e-6)
         assert globals_[0][0, 3] == pytest.approx((loop + 0.9) * strip.LOOP_DISTANCE_M, abs=1e-6)
 
 
 def test_rest_pose_reproduces_the_texture(character):
-    image, camera = rp.render_rest_pose(character, SMALL)
+    image, camera = render_rest_pose(character, SMALL)
     assert image.shape == (SMALL.height_px, SMALL.width_px, 3)
     y = strip.CENTRE_Y_M
     for colour, x in zip(strip.BAND_COLOURS, [0.15, 0.33, 0.75]):
         assert close(pixel(image, camera, (x, y)), colour, 4), f"band at x = {x} m"
         assert close(pixel(image, camera, (x, y + 0.03)), colour, 4)
-    background = rp.parse_colour(SMALL.background)
+    background = parse_colour(SMALL.background)
     assert close(pixel(image, camera, strip.HOLE_CENTRE_M), background, 3), "the texture's transparent square"
     assert close(pixel(image, camera, (0.45, y + 0.1)), background, 3), "above the strip"
     assert close(pixel(image, camera, (0.45, y - 0.1)), background, 3), "below the strip"
 
 
 def test_ground_line_is_drawn_at_y_zero(character):
-    image, camera = rp.render_rest_pose(character, SMALL)
-    ground = rp.parse_colour(SMALL.ground_colour)
-    background = rp.parse_colour(SMALL.background)
+    image, camera = render_rest_pose(character, SMALL)
+    ground = parse_colour(SMALL.ground_colour)
+    background = parse_colour(SMALL.background)
     _, row = camera.to_pixels(np.array([0.0, 0.0]), 0.0)
     band = image[int(row) - 1:int(row) + 2].astype(float)  # the line, anti-aliased over its neighbours
     darkest = band.min(axis=0)
@@ -103,15 +111,15 @@ def test_opaque_material_ignores_alpha_and_mask_cuts_it(tmp_path):
     for mode, hole_shows_texture in [("OPAQUE", True), ("MASK", False)]:
         path = tmp_path / f"{mode}.glb"
         path.write_bytes(strip.build_strip_glb(alpha_mode=mode))
-        character = rp.read_character(path)
-        image, camera = rp.render_rest_pose(character, SMALL)
+        character = read_character(path)
+        image, camera = render_rest_pose(character, SMALL)
         hole = pixel(image, camera, strip.HOLE_CENTRE_M)
         assert close(hole, strip.BAND_COLOURS[1], 4) == hole_shows_texture, mode
 
 
 def test_a_rotated_bone_moves_its_vertices(character):
     time_s = 0.5  # key 2: bone_2 turned by pi / 2
-    vertices = rp.skin_vertices(character, rp.node_globals(character, np.array([time_s])))[0]
+    vertices = skin_vertices(character, node_globals(character, np.array([time_s])))[0]
     root_dx = strip.LOOP_DISTANCE_M * time_s / strip.PERIOD_S
     positions, _, bone, _ = strip.strip_mesh()
     joint = np.array([2 * strip.BONE_M, strip.CENTRE_Y_M, 0.0])
@@ -124,16 +132,16 @@ def test_a_vertex_shared_by_two_bones_moves_by_the_blend_of_their_transforms(cha
     half = dataclasses.replace(character, joints=np.tile([1, 2, 0, 0], (74, 1)),
                                weights=np.tile([0.5, 0.5, 0.0, 0.0], (74, 1)))
     time_s = 0.5
-    globals_ = rp.node_globals(half, np.array([time_s]))
-    vertices = rp.skin_vertices(half, globals_)[0]
-    rigid = [rp.skin_vertices(dataclasses.replace(half, weights=np.tile(w, (74, 1))), globals_)[0]
+    globals_ = node_globals(half, np.array([time_s]))
+    vertices = skin_vertices(half, globals_)[0]
+    rigid = [skin_vertices(dataclasses.replace(half, weights=np.tile(w, (74, 1))), globals_)[0]
              for w in ([1.0, 0, 0, 0], [0, 1.0, 0, 0])]
     np.testing.assert_allclose(vertices, 0.5 * (rigid[0] + rigid[1]), atol=1e-9)
     assert np.abs(rigid[0] - rigid[1]).max() > 0.1, "the two bones really are posed apart"
 
 
 def test_the_rotated_bone_is_drawn_where_it_went(character):
-    frames, camera, _ = rp.render_frames(character, SMALL, np.array([0.0, 0.5]))
+    frames, camera, _ = render_frames(character, SMALL, np.array([0.0, 0.5]))
     joint_x = 2 * strip.BONE_M + strip.LOOP_DISTANCE_M * 0.5
     blue = strip.BAND_COLOURS[2]
     assert close(pixel(frames[1], camera, (joint_x, strip.CENTRE_Y_M + 0.2), 0.5), blue, 6)
@@ -146,7 +154,7 @@ def test_between_the_last_key_and_the_period_the_pose_returns_to_the_first_key(c
     # the root has advanced by one loop distance.
     for loop in (0, 1):
         time_s = loop * strip.PERIOD_S + 0.875
-        globals_ = rp.node_globals(character, np.array([time_s]))[0]
+        globals_ = node_globals(character, np.array([time_s]))[0]
         tip = globals_[2]
         assert math.atan2(tip[1, 0], tip[0, 0]) == pytest.approx(math.pi / 8, abs=1e-6)
         root_x = 0.5 * (0.225 + strip.LOOP_DISTANCE_M) + loop * strip.LOOP_DISTANCE_M
@@ -154,8 +162,8 @@ def test_between_the_last_key_and_the_period_the_pose_returns_to_the_first_key(c
 
 
 def test_the_camera_tracks_the_root_and_the_ground_scrolls(character):
-    times = rp.loop_times(character.period_s, SMALL.fps)
-    frames, camera, _ = rp.render_frames(character, SMALL, times)
+    times = loop_times(character.period_s, SMALL.fps)
+    frames, camera, _ = render_frames(character, SMALL, times)
     assert camera.speed_m_s == pytest.approx(strip.LOOP_DISTANCE_M / strip.PERIOD_S)
     # bone_0 moves with the root at the loop's mean speed: it stays put in the frame ...
     red = [pixel(frame, camera, (0.15 + strip.LOOP_DISTANCE_M * t, strip.CENTRE_Y_M), t) for frame, t in zip(frames, times)]
@@ -167,10 +175,10 @@ def test_the_camera_tracks_the_root_and_the_ground_scrolls(character):
 
 
 def test_frames_differ_over_the_loop_and_every_loop_looks_like_the_first(character):
-    times = rp.loop_times(character.period_s, SMALL.fps)
-    assert len(times) == rp.frames_per_loop(strip.PERIOD_S, SMALL.fps) == 25
+    times = loop_times(character.period_s, SMALL.fps)
+    assert len(times) == frames_per_loop(strip.PERIOD_S, SMALL.fps) == 25
     assert len(times) * (times[1] - times[0]) == pytest.approx(strip.PERIOD_S)
-    frames, _, default_times = rp.render_frames(character, SMALL)
+    frames, _, default_times = render_frames(character, SMALL)
     np.testing.assert_allclose(default_times, times)
     quarter = len(times) // 4
     picks = [frames[i * quarter] for i in range(4)]
@@ -179,33 +187,33 @@ def test_frames_differ_over_the_loop_and_every_loop_looks_like_the_first(charact
             assert np.abs(picks[a].astype(int) - picks[b].astype(int)).max() > 50
     # Two loops later (the root two loop distances on) the character, the camera and the ground's
     # marks are where they were: the one-loop GIF and the MP4 of repeated loops have no seam.
-    later, _, _ = rp.render_frames(character, SMALL, times + 2 * strip.PERIOD_S)
+    later, _, _ = render_frames(character, SMALL, times + 2 * strip.PERIOD_S)
     for frame in range(len(times)):
         assert np.abs(later[frame].astype(int) - frames[frame].astype(int)).max() <= 2, frame
-    assert np.array_equal(rp.render_frames(character, SMALL, times[:1])[0][0], frames[0])
+    assert np.array_equal(render_frames(character, SMALL, times[:1])[0][0], frames[0])
 
 
 def test_ground_marks_divide_the_loop_distance():
-    camera = rp.Camera(scale_px_per_m=400.0, left_m=0.0, top_m=1.0, speed_m_s=0.1, width_px=480, height_px=360)
+    camera = Camera(scale_px_per_m=400.0, left_m=0.0, top_m=1.0, speed_m_s=0.1, width_px=480, height_px=360)
     nominal = 480 / 400 / 8
     for distance in (0.3, 0.5 * nominal, 1.7, -0.9):
-        spacing = rp.ground_spacing_m(camera, distance)
+        spacing = ground_spacing_m(camera, distance)
         assert abs(distance) / spacing == pytest.approx(round(abs(distance) / spacing))
         assert nominal / 8 <= spacing <= 1.5 * nominal
-    assert rp.ground_spacing_m(camera, 0.0) == pytest.approx(nominal)
+    assert ground_spacing_m(camera, 0.0) == pytest.approx(nominal)
 
 
 def test_mp4_loops_are_capped_by_max_seconds():
     capped = dataclasses.replace(SMALL, loops=5, max_seconds=7.0)
-    assert rp.mp4_loops(2.0, capped) == 3  # three loops of 2 s fit in 7 s
-    assert rp.mp4_loops(9.0, capped) == 1  # one loop always plays
-    assert rp.frames_per_loop(1.01, 25) == 25 and rp.frames_per_loop(0.01, 25) == 2
+    assert mp4_loops(2.0, capped) == 3  # three loops of 2 s fit in 7 s
+    assert mp4_loops(9.0, capped) == 1  # one loop always plays
+    assert frames_per_loop(1.01, 25) == 25 and frames_per_loop(0.01, 25) == 2
 
 
 def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path):
     gif, mp4 = tmp_path / "preview.gif", tmp_path / "preview.mp4"
-    summary = rp.render_preview(strip_glb, gif, mp4, SMALL)
-    per_loop = rp.frames_per_loop(strip.PERIOD_S, SMALL.fps)
+    summary = render_preview(strip_glb, gif, mp4, SMALL)
+    per_loop = frames_per_loop(strip.PERIOD_S, SMALL.fps)
     count = SMALL.loops * per_loop
     assert summary["mp4_frames"] == count == SMALL.loops * per_loop
     assert summary["gif_frames"] == per_loop
@@ -215,7 +223,7 @@ def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path)
         assert image.info["duration"] == 1000 // SMALL.fps
         assert image.size == (SMALL.width_px, SMALL.height_px)
         first = np.asarray(image.convert("RGB"))
-    background, soil, _ = rp.page_colours(SMALL)
+    background, soil, _ = page_colours(SMALL)
     assert np.array_equal(first[0, 0], background), "the paper keeps its exact colour in the GIF's palette"
     assert np.array_equal(first[-1, 0], soil)
     reader = imageio.get_reader(mp4, format="FFMPEG")
@@ -226,7 +234,7 @@ def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path)
     assert meta["fps"] == SMALL.fps
     assert len(decoded) == count
     assert decoded[0].shape == (SMALL.height_px, SMALL.width_px, 3)
-    rendered = rp.render_frames(rp.read_character(strip_glb), SMALL)[0]
+    rendered = render_frames(read_character(strip_glb), SMALL)[0]
     for frame in (5, per_loop + 5, 2 * per_loop + 5):
         assert np.abs(decoded[frame].astype(float) - rendered[5]).mean() < 3, "the video shows the rendered frames"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["preview.gif", "preview.mp4"], "no temporary file is left"
@@ -235,7 +243,7 @@ def test_gif_loops_forever_with_every_frame_and_mp4_decodes(strip_glb, tmp_path)
 def test_same_glb_and_settings_give_the_same_bytes(strip_glb, tmp_path):
     outputs = []
     for run in ("a", "b"):
-        rp.render_preview(strip_glb, tmp_path / f"{run}.gif", tmp_path / f"{run}.mp4", SMALL)
+        render_preview(strip_glb, tmp_path / f"{run}.gif", tmp_path / f"{run}.mp4", SMALL)
         outputs.append(((tmp_path / f"{run}.gif").read_bytes(), (tmp_path / f"{run}.mp4").read_bytes()))
     assert outputs[0] == outputs[1]
 
@@ -251,7 +259,7 @@ def test_a_mesh_with_numbers_that_are_not_finite_is_an_error_naming_it(tmp_path)
     path = tmp_path / "nan.glb"
     path.write_bytes(b"".join(gltf.save_to_bytes()))
     with pytest.raises(ArtifactError, match="nan.glb.*positions"):
-        rp.read_character(path)
+        read_character(path)
 
 
 @hypothesis_settings(max_examples=30, deadline=None)
@@ -261,7 +269,7 @@ def test_in_the_rest_pose_any_weights_give_the_bind_positions(character, raw_wei
     # blend of bones (weights summing to 1) leaves each vertex where it is.
     blended = dataclasses.replace(character, joints=np.tile([0, 1, 2], (74, 1)),
                                   weights=np.array(raw_weights) / np.sum(raw_weights, axis=1, keepdims=True))
-    vertices = rp.skin_vertices(blended, rp.node_globals(blended, None))[0]
+    vertices = skin_vertices(blended, node_globals(blended, None))[0]
     np.testing.assert_allclose(vertices, character.positions, atol=1e-6)
 
 
@@ -269,16 +277,16 @@ def test_a_broken_file_is_an_error_naming_it(tmp_path):
     path = tmp_path / "broken.glb"
     path.write_bytes(b"glTF not really")
     with pytest.raises(ArtifactError, match="broken.glb"):
-        rp.read_character(path)
+        read_character(path)
 
 
 def test_odd_frame_sizes_are_refused_for_h264(tmp_path):
     with pytest.raises(ValueError, match="even"):
-        rp.write_mp4(tmp_path / "odd.mp4", [np.zeros((11, 10, 3), np.uint8)], 25, 20)
+        write_mp4(tmp_path / "odd.mp4", [np.zeros((11, 10, 3), np.uint8)], 25, 20)
 
 
 def test_limbs_are_drawn_before_the_body(character):
-    order = rp.draw_order(character)
+    order = draw_order(character)
     # Every vertex has one bone (weight 1), so a triangle belongs to the bone of two or three corners.
     owner_bone = np.median(character.joints[character.triangles[order]][:, :, 0], axis=1)
     assert list(owner_bone) == sorted(owner_bone, reverse=True)
@@ -295,7 +303,7 @@ def test_barycentric_affines_give_each_corner_its_own_weight(corners):
     e1, e2 = screen[0, 1] - screen[0, 0], screen[0, 2] - screen[0, 0]
     area = e1[0] * e2[1] - e1[1] * e2[0]
     assume(abs(area) > 1e-2 or abs(area) < 1e-10)
-    affine = rp.barycentric_affines(screen)[0]
+    affine = barycentric_affines(screen)[0]
     for k, expected in enumerate([(0, 0), (1, 0), (0, 1)]):
         weights = affine @ np.append(screen[0, k], 1.0)
         # A degenerate triangle maps everything to its corner 0 (weights of corners 1 and 2 zero).
@@ -307,7 +315,7 @@ def test_barycentric_affines_give_each_corner_its_own_weight(corners):
 def test_slerp_turns_at_constant_speed_between_two_turns_about_z(a, b, fraction):
     short = (b - a + math.pi) % (2 * math.pi) - math.pi
     assume(abs(abs(short) - math.pi) > 1e-6)  # half a turn has no short way round
-    q = rp.slerp(np.array(strip.rotation_z(a)), np.array(strip.rotation_z(b)), np.array(fraction))
+    q = slerp(np.array(strip.rotation_z(a)), np.array(strip.rotation_z(b)), np.array(fraction))
     angle = 2 * math.atan2(q[2], q[3])
     expected = a + fraction * short  # slerp takes the short way round
     assert math.cos(angle - expected) == pytest.approx(1.0, abs=1e-9)
