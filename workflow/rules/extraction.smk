@@ -22,7 +22,7 @@ checkpoint find_character:
     params:
         settings=lookup(dpath="extraction", within=config),
     script:
-        "../../scripts/extract_drawing.py"
+        "../../scripts/find_character.py"
 
 
 rule extract_drawing:

@@ -1,0 +1,99 @@
+"""Character candidates: the silhouette's pieces grouped, specks dropped, groups scored best first."""
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from doodlewalk.extraction.morphology import disk
+
+
+@dataclass
+class Candidate:
+    """One character candidate in working-copy pixels."""
+
+    label: int
+    area: int
+    bbox: tuple[int, int, int, int]  # x0, y0, x1, y1 (exclusive)
+    border_contact: float
+    elongation: float
+    score: float
+
+
+def border_contact(component: np.ndarray) -> float:
+    """Fraction of a component's outline that lies on the image border (0 to 1)."""
+    mask = component.astype(np.uint8)
+    edge = mask - cv2.erode(mask, np.ones((3, 3), np.uint8), borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    outline = int(edge.sum())
+    if outline == 0:
+        return 0.0
+    frame = np.zeros_like(mask, dtype=bool)
+    frame[:2, :] = frame[-2:, :] = frame[:, :2] = frame[:, -2:] = True
+    return float(np.count_nonzero(edge.astype(bool) & frame)) / outline
+
+
+def elongation(component: np.ndarray) -> float:
+    """Ratio of the longer to the shorter side of the component's minimum-area rectangle."""
+    contours, _ = cv2.findContours(component.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    (_, _), (w, h), _ = cv2.minAreaRect(np.concatenate(contours))
+    return float(max(w, h) / max(1.0, min(w, h)))
+
+
+def group_pieces(silhouette: np.ndarray, join_px: int, speck_fraction: float) -> tuple[np.ndarray, int]:
+    """Label the silhouette's pieces, dropping specks and joining pieces closer than ``join_px``.
+
+    Returns (labels, count): labels is int32, 0 for background; each group of
+    joined pieces shares one label 1..count-1. Only silhouette pixels carry a label.
+    """
+    count, pieces, stats, _ = cv2.connectedComponentsWithStats(silhouette.astype(np.uint8), connectivity=8)
+    if count <= 1:
+        return np.zeros(silhouette.shape, np.int32), 1
+    areas = stats[1:, cv2.CC_STAT_AREA]
+    keep = np.concatenate([[False], areas >= speck_fraction * areas.max()])
+    kept = keep[pieces]
+    if join_px >= 1:
+        grown = cv2.dilate(kept.astype(np.uint8), disk(join_px))
+    else:
+        grown = kept.astype(np.uint8)
+    count, groups = cv2.connectedComponents(grown, connectivity=8)
+    groups = np.where(kept, groups, 0).astype(np.int32)
+    return groups, count
+
+
+def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | None = None) -> list[Candidate]:
+    """Rank the groups as the main character, best first.
+
+    The score is the geometric mean of the group's area and its bounding box's
+    area (a stick figure covers little area but spans a large box, a word
+    spans a small one), times a unity factor (the share of the group's area in
+    its largest piece: a word is several letters, a character mostly one
+    shape), less for shapes that hug the photo's border or are band-like (a
+    paper edge, a table, a shadow's rim).
+    """
+    pieces = None
+    if silhouette is not None:
+        _, pieces = cv2.connectedComponents(silhouette.astype(np.uint8), connectivity=8)
+    candidates = []
+    for label in range(1, count):
+        component = groups == label
+        area = int(np.count_nonzero(component))
+        if area == 0:
+            continue
+        ys, xs = np.nonzero(component)
+        bbox = (int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+        box_area = (bbox[2] - bbox[0]) * (bbox[3] - bbox[1])
+        unity = 1.0
+        if pieces is not None:
+            piece_areas = np.bincount(pieces[component])
+            unity = float(piece_areas[1:].max()) / area if len(piece_areas) > 1 else 1.0
+        contact = border_contact(component)
+        stretch = elongation(component)
+        score = (
+            np.sqrt(float(area) * box_area)
+            * (0.4 + 0.6 * unity)
+            * max(0.0, 1.0 - 2.0 * contact)
+            / (1.0 + max(0.0, stretch - 6.0))
+        )
+        candidates.append(Candidate(label, area, bbox, round(contact, 4), round(stretch, 3), float(score)))
+    candidates.sort(key=lambda c: (-c.score, c.bbox))
+    return candidates

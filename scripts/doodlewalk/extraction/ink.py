@@ -1,0 +1,115 @@
+"""What on the page is ink: the paper's colour under uneven light, ink strength, the paper's Gaussian.
+
+Ink strength is measured against the paper's whiteness at every pixel, the paper's own
+strength is modelled as a robust Gaussian, and ink is kept with hysteresis; ink pieces that
+are the photo's surroundings (a table, the paper's edge) are told apart from the drawing.
+"""
+
+import cv2
+import numpy as np
+
+
+def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
+    """Shrink an RGB uint8 image so its longer side is at most ``working_size``; float32 in [0, 1]."""
+    rows, cols = rgb.shape[:2]
+    scale = working_size / max(rows, cols)
+    image = rgb
+    if scale < 1:
+        size = (max(1, round(cols * scale)), max(1, round(rows * scale)))
+        image = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
+    return image.astype(np.float32) / 255.0
+
+
+def paper_tint(rgb: np.ndarray) -> np.ndarray:
+    """The paper's colour balance: the median over the page of each channel over the pixel's mean (3 values)."""
+    sample = rgb[::4, ::4].reshape(-1, 3)
+    mean = np.maximum(sample.mean(axis=1, keepdims=True), 1.0 / 255.0)
+    return np.median(sample / mean, axis=0).astype(np.float32)
+
+
+def whiteness(rgb: np.ndarray, tint: np.ndarray) -> np.ndarray:
+    """``min_c(rgb_c / tint_c)``: high on paper, low on ink of any colour (yellow's blue is low)."""
+    return np.min(rgb / tint, axis=2)
+
+
+def paper_level(white: np.ndarray, window_px: int) -> np.ndarray:
+    """Estimate the paper's whiteness under uneven light at every pixel (float32, same shape).
+
+    A max filter of ``window_px`` removes ink narrower than the window (ink is
+    less white than paper); a median and a Gaussian then smooth the estimate.
+    Computed on a single channel (whiteness), so a crayon that is brighter than
+    the paper in one channel (yellow's red) cannot lift the estimate; and at an
+    eighth of the resolution, since the field is smooth.
+    """
+    rows, cols = white.shape
+    factor = 8
+    small = cv2.resize(white, (max(1, cols // factor), max(1, rows // factor)), interpolation=cv2.INTER_AREA)
+    k = max(3, (window_px // factor) | 1)
+    bright = cv2.dilate(small, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+    bright = cv2.medianBlur(bright, 5) if min(bright.shape) >= 5 else bright
+    bright = cv2.GaussianBlur(bright, (0, 0), k / 2)
+    field = cv2.resize(bright, (cols, rows), interpolation=cv2.INTER_LINEAR)
+    return np.maximum(field, 1.0 / 255.0)
+
+
+def ink_strength(rgb: np.ndarray, window_px: int) -> np.ndarray:
+    """Ink strength per pixel, 0 on paper to 1 for black: ``1 - whiteness / paper whiteness``, clipped.
+
+    A saturated colour scores high even when it is light: yellow crayon's blue
+    channel is far below the paper's.
+    """
+    white = whiteness(rgb, paper_tint(rgb))
+    level = paper_level(white, window_px)
+    return np.clip(1.0 - white / level, 0.0, 1.0).astype(np.float32)
+
+
+def background_gaussian(strength: np.ndarray) -> tuple[float, float]:
+    """Robust mean and standard deviation of the paper's ink strength (median, 1.4826 MAD).
+
+    Most of a page is paper, so the median and the MAD describe the paper and
+    ignore the ink.
+    """
+    sample = strength[::2, ::2].ravel()
+    median = float(np.median(sample))
+    mad = float(np.median(np.abs(sample - median)))
+    return median, max(1.4826 * mad, 1e-3)
+
+
+def hysteresis(strength: np.ndarray, low: float, high: float) -> np.ndarray:
+    """Pixels above ``low`` that are connected to a pixel above ``high`` (boolean)."""
+    weak = (strength > low).astype(np.uint8)
+    count, labels = cv2.connectedComponents(weak, connectivity=8)
+    strong_labels = np.unique(labels[strength > high])
+    keep = np.zeros(count, dtype=bool)
+    keep[strong_labels] = True
+    keep[0] = False
+    return keep[labels]
+
+
+def border_bands(ink: np.ndarray, band_fraction: float) -> np.ndarray:
+    """Ink pieces that are the photo's surroundings, not drawing: a table, the paper's edge, a shadow's rim.
+
+    Such a piece either runs along the photo's border for at least a fifth of
+    one side (a table seen around the paper touches the border all along), or
+    lies at least 80 % within ``band_fraction`` of the image's shorter side
+    from the border and runs along at least a quarter of a side (the paper's
+    edge). A drawing that touches the border somewhere is neither: it touches
+    it briefly and most of it lies further in.
+    """
+    rows, cols = ink.shape
+    band = max(2, round(band_fraction * min(rows, cols)))
+    count, pieces, stats, _ = cv2.connectedComponentsWithStats(ink.astype(np.uint8), connectivity=8)
+    if count <= 1:
+        return np.zeros_like(ink, dtype=bool)
+    inner = np.zeros((rows, cols), bool)
+    inner[band:-band, band:-band] = True
+    inside_counts = np.bincount(pieces[inner], minlength=count)
+    areas = stats[:, cv2.CC_STAT_AREA]
+    long_run = (stats[:, cv2.CC_STAT_WIDTH] >= cols / 4) | (stats[:, cv2.CC_STAT_HEIGHT] >= rows / 4)
+    along_border = np.zeros(count, dtype=bool)
+    for side, length in ((pieces[:2].max(axis=0), cols), (pieces[-2:].max(axis=0), cols),
+                         (pieces[:, :2].max(axis=1), rows), (pieces[:, -2:].max(axis=1), rows)):
+        along_border |= np.bincount(side, minlength=count) >= length / 5
+    surroundings = ((inside_counts <= 0.2 * areas) & long_run) | along_border
+    surroundings[0] = False
+    return surroundings[pieces]

@@ -1,0 +1,120 @@
+"""Finding the character's silhouette on a working copy of the photo (the stage's steps 1 to 6)."""
+
+import cv2
+import numpy as np
+
+from doodlewalk.extraction.candidates import group_pieces, score_candidates
+from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, fill_enclosed
+from doodlewalk.extraction.ink import background_gaussian, border_bands, hysteresis, ink_strength, working_copy
+from doodlewalk.extraction.morphology import disk
+from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+
+
+def silhouette_from_alpha(alpha: np.ndarray, working_shape: tuple[int, int]) -> np.ndarray:
+    """The silhouette given by a real alpha channel, at the working size (boolean)."""
+    small = cv2.resize(alpha, (working_shape[1], working_shape[0]), interpolation=cv2.INTER_AREA)
+    return small > 127
+
+
+def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSettings) -> dict:
+    """Find the character in an upright RGB uint8 image (any resolution).
+
+    Returns a dict with the working copy's boolean ``silhouette`` of the chosen
+    character, the ``labels`` image, the ranked ``candidates``, and the
+    ``stats`` (background Gaussian, thresholds, ink fraction). Raises
+    RefusedDrawing when no character can be found.
+    """
+    work = working_copy(rgb, settings.working_size)
+    rows, cols = work.shape[:2]
+    long_side = max(rows, cols)
+    stats: dict = {"working_size": [cols, rows]}
+    if alpha is not None:
+        if int(alpha.max()) < 128:
+            raise RefusedDrawing("the image is fully transparent: its alpha channel hides every pixel")
+        silhouette = silhouette_from_alpha(alpha, (rows, cols))
+        stats["source"] = "alpha"
+    else:
+        brightness = round(255 * float(np.median(work.max(axis=2))))
+        if brightness < settings.min_paper_brightness:
+            raise RefusedDrawing(
+                f"no paper found: the photo is dark all over (median brightness {brightness} of 255); "
+                "photograph the drawing on light paper in good light"
+            )
+        strength = ink_strength(work, max(3, round(settings.paper_window * long_side)))
+        strength = cv2.GaussianBlur(strength, (0, 0), 0.7)
+        mean, sigma = background_gaussian(strength)
+        high = mean + max(settings.ink_sigma_high * sigma, settings.ink_floor_high)
+        low = mean + max(settings.ink_sigma_low * sigma, settings.ink_floor_low)
+        ink = hysteresis(strength, low, high)
+        # A stroke ends where its strength falls below a fraction of its own
+        # peak nearby: this cuts the faint halo that JPEG's colour subsampling
+        # spreads around a saturated stroke, and still keeps faint pencil.
+        peak = cv2.dilate(strength, disk(max(1, round(0.01 * long_side))))
+        ink &= strength > settings.stroke_edge_ratio * peak
+        if settings.weak_reach_fraction > 0:
+            # Weak ink is kept only near strong ink: a stroke's faint edge or a
+            # light pencil line is, a broad soft shadow touching a foot is not.
+            reach = max(1, round(settings.weak_reach_fraction * long_side))
+            ink &= cv2.dilate((strength > high).astype(np.uint8), disk(reach)).astype(bool)
+        ink_fraction = float(np.count_nonzero(ink)) / ink.size
+        stats.update(
+            source="photo",
+            background_mean=round(mean, 5),
+            background_sigma=round(sigma, 5),
+            threshold_low=round(low, 5),
+            threshold_high=round(high, 5),
+            ink_fraction=round(ink_fraction, 5),
+        )
+        if sigma > settings.max_paper_noise:
+            raise RefusedDrawing(
+                f"no clear character: the paper itself varies too much (noise {sigma:.3f}, more than "
+                f"{settings.max_paper_noise:g}) to tell a drawing from it"
+            )
+        if ink_fraction > settings.max_ink_fraction:
+            raise RefusedDrawing(
+                f"no clear character: {ink_fraction:.0%} of the page differs from the paper "
+                f"(more than {settings.max_ink_fraction:.0%}); is it a photo of a drawing on paper?"
+            )
+        ink = close_strokes(ink, round(settings.stroke_close_fraction * long_side))
+        surroundings = border_bands(ink, settings.border_band_fraction)
+        ink &= ~surroundings
+        stats["surroundings_fraction"] = round(float(np.count_nonzero(surroundings)) / ink.size, 5)
+        # First pass with a small gap finds the character's size; the second
+        # fills its outline with a gap tolerance scaled to that size.
+        rough = fill_enclosed(ink, 2)
+        rough_groups, rough_count = group_pieces(rough, round(settings.join_fraction * long_side * 0.5), 0.01)
+        rough_candidates = score_candidates(rough_groups, rough_count, rough)
+        if not rough_candidates:
+            raise RefusedDrawing("no drawing found: the page looks blank")
+        x0, y0, x1, y1 = rough_candidates[0].bbox
+        size = max(x1 - x0, y1 - y0)
+        # The costly gap closing runs only around the strongest candidates;
+        # elsewhere the rough fill stands (it only ranks the other candidates).
+        best = rough_candidates[0].score
+        boxes = np.array([c.bbox for c in rough_candidates[:5] if c.score >= 0.1 * best])
+        reach = round((settings.end_gap_fraction + settings.gap_fraction) * size) + 4
+        rx0, ry0 = np.maximum(boxes[:, :2].min(axis=0) - reach, 0)
+        rx1, ry1 = np.minimum(boxes[:, 2:].max(axis=0) + reach, [cols, rows])
+        region = (slice(ry0, ry1), slice(rx0, rx1))
+        bridged = bridge_facing_ends(ink[region], round(settings.end_gap_fraction * size))
+        silhouette = rough.copy()
+        silhouette[region] = fill_enclosed(bridged, max(1, round(settings.gap_fraction * size / 2)))
+    if not silhouette.any():
+        raise RefusedDrawing("no drawing found: the page looks blank")
+    first = group_pieces(silhouette, 1, settings.speck_fraction)
+    provisional = score_candidates(*first, silhouette)
+    x0, y0, x1, y1 = provisional[0].bbox
+    size = max(x1 - x0, y1 - y0)
+    groups, count = group_pieces(silhouette, max(1, round(settings.join_fraction * size)), settings.speck_fraction)
+    candidates = score_candidates(groups, count, silhouette)
+    if not candidates or candidates[0].score <= 0:
+        raise RefusedDrawing("no clear character: every shape found runs along the photo's border")
+    lookalikes = sum(c.score >= settings.lookalike_score * candidates[0].score for c in candidates)
+    if lookalikes >= settings.max_lookalikes:
+        raise RefusedDrawing(
+            f"no clear character: {lookalikes} shapes of about the same size and none stands out "
+            "(a page of writing?); photograph one drawing at a time"
+        )
+    chosen = groups == candidates[0].label
+    filled = fill_enclosed(chosen, 0)
+    return {"silhouette": filled, "candidates": candidates, "stats": stats, "working_shape": (rows, cols)}

@@ -1,0 +1,87 @@
+"""The full-resolution mask, the character's size check, and the sprite cut from the photo."""
+
+import cv2
+import numpy as np
+
+from doodlewalk.extraction.morphology import disk
+from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+
+
+def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], margin_px: int = 0) -> np.ndarray:
+    """Scale a working-size boolean silhouette to ``full_size`` (width, height) with smooth edges.
+
+    ``margin_px`` grows it by that many full-resolution pixels: the threshold
+    cuts through a stroke's soft, anti-aliased edge, and the margin keeps the
+    whole line in the sprite.
+    """
+    width, height = full_size
+    soft = cv2.GaussianBlur(silhouette.astype(np.float32), (0, 0), 0.8)
+    big = cv2.resize(soft, (width, height), interpolation=cv2.INTER_LINEAR)
+    mask = (big >= 0.5).astype(np.uint8)
+    if margin_px >= 1:
+        mask = cv2.dilate(mask, disk(margin_px))
+    return mask.astype(bool)
+
+
+def check_character_size(mask: np.ndarray, settings: ExtractionSettings) -> tuple[int, int, int, int]:
+    """The character's bounding box (x0, y0, x1, y1) in full pixels; RefusedDrawing when too small."""
+    x, y, w, h = cv2.boundingRect(mask.astype(np.uint8))
+    if w == 0 or h == 0:
+        raise RefusedDrawing("no drawing found: the page looks blank")
+    x0, y0, x1, y1 = x, y, x + w, y + h
+    size = max(x1 - x0, y1 - y0)
+    needed = max(settings.min_character_px, round(settings.min_character_fraction * max(mask.shape)))
+    if size < needed:
+        raise RefusedDrawing(
+            f"the character is too small to animate: {size} pixels across, at least {needed} needed"
+        )
+    return x0, y0, x1, y1
+
+
+def sprite_box(bbox: tuple[int, int, int, int], shape: tuple[int, int], margin_fraction: float) -> tuple:
+    """The sprite's crop (x0, y0, x1, y1): the character's box grown by a margin, inside the image."""
+    x0, y0, x1, y1 = bbox
+    margin = round(margin_fraction * max(x1 - x0, y1 - y0))
+    rows, cols = shape
+    return max(0, x0 - margin), max(0, y0 - margin), min(cols, x1 + margin), min(rows, y1 + margin)
+
+
+def sprite_scale(box: tuple[int, int, int, int], max_px: int) -> float:
+    """Sprite pixels per mask pixel: 1, or less so the sprite's longer side is at most ``max_px`` (0: no cap)."""
+    longest = max(box[2] - box[0], box[3] - box[1])
+    return 1.0 if max_px <= 0 or longest <= max_px else max_px / longest
+
+
+def make_sprite(
+    rgb: np.ndarray, mask: np.ndarray, box: tuple[int, int, int, int], scale: float = 1.0, rim_px: int = 4
+) -> np.ndarray:
+    """An RGBA sprite (uint8, RGB order) of the character: ``box`` of the mask frame, scaled by ``scale``.
+
+    ``rgb`` is the upright photo at any resolution (its pixels are mapped onto
+    the mask frame by the ratio of the sizes). Alpha comes from the mask: 255
+    on the character, 0 elsewhere, and in between along the edge where the
+    sprite is smaller than the mask. Transparent pixels within ``rim_px`` of
+    the character keep the photo's colour (a texture filter blends them into
+    the edge); further out they take the rim's mean colour, so no dark or
+    paper-coloured halo appears when the texture is minified, and the PNG is
+    smaller and faster to write.
+    """
+    x0, y0, x1, y1 = box
+    width, height = max(1, round((x1 - x0) * scale)), max(1, round((y1 - y0) * scale))
+    inside_full = mask[y0:y1, x0:x1]
+    if (width, height) == (x1 - x0, y1 - y0):
+        alpha = np.where(inside_full, 255, 0).astype(np.uint8)
+    else:
+        alpha = cv2.resize(inside_full.astype(np.uint8) * 255, (width, height), interpolation=cv2.INTER_AREA)
+    ratio_x, ratio_y = rgb.shape[1] / mask.shape[1], rgb.shape[0] / mask.shape[0]
+    crop = rgb[round(y0 * ratio_y) : round(y1 * ratio_y), round(x0 * ratio_x) : round(x1 * ratio_x)]
+    if crop.shape[1] != width or crop.shape[0] != height:
+        shrink = crop.shape[1] > width
+        crop = cv2.resize(crop, (width, height), interpolation=cv2.INTER_AREA if shrink else cv2.INTER_LINEAR)
+    colour = np.array(crop, order="C", copy=True)  # the crop may be the decoded photo itself, read-only
+    inside = alpha > 0
+    rim = cv2.dilate(inside.astype(np.uint8), disk(rim_px)).astype(bool)
+    edge = rim & ~inside
+    if edge.any():
+        colour[~rim] = np.round(colour[edge].mean(axis=0)).astype(np.uint8)
+    return np.dstack([colour, alpha])

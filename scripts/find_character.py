@@ -1,0 +1,40 @@
+"""Rule find_character (a checkpoint): decide whether a photo holds a character.
+
+Input: the photo. Output: ``character.json``, accepted (the character's box, the sprite's crop,
+the candidates) or refused with a reason, so a refused photo never stops the other drawings.
+"""
+
+import argparse
+import logging
+
+from doodlewalk.extraction.extract import find_character
+from doodlewalk.extraction.settings import ExtractionSettings
+from doodlewalk.formats import character_json
+from doodlewalk.workflow.cli import log_to, stage_entry
+
+log = logging.getLogger("find_character")
+
+
+def run(snakemake) -> None:
+    """Under Snakemake: the photo's record, with the config's ``extraction`` settings."""
+    settings = ExtractionSettings.from_config(snakemake.params.settings)
+    photo = snakemake.input.photo
+    record = find_character(photo, settings)
+    character_json.write(snakemake.output.record, record)
+    log.info("%s: %s %s", photo, record["status"], record["reason"] or "")
+
+
+def main(argv) -> int:
+    """Command line: ``find_character.py PHOTO --record R``; exit status 1 when the photo is refused."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("photo")
+    parser.add_argument("--record", required=True, help="write the character.json record (accepted or refused)")
+    parser.add_argument("--log", help="log file (default: stderr)")
+    args = parser.parse_args(argv)
+    log_to(args.log)
+    record = find_character(args.photo, ExtractionSettings())
+    character_json.write(args.record, record)
+    return 0 if record["status"] == "accepted" else 1
+
+
+stage_entry(globals(), run, main)
