@@ -423,7 +423,7 @@ def test_real_reference_masks_meet_the_targets(shared_drawings):
 
 def test_a_photo_resolution_mask_meets_the_targets(shared_drawings, tmp_path):
     """The real 4032 x 3024 phone photo, through extraction: the mesh meets the targets."""
-    import extract_drawing
+    from doodlewalk.extraction import extract as extract_drawing
 
     result = extract_drawing.extract(shared_drawings / "photos" / "garlic_photo_rotated.png",
                                      extract_drawing.ExtractionSettings(), with_sprite=False)

@@ -1,6 +1,6 @@
 """Extraction benchmark: quality against ground truth and baselines, and speed.
 
-Run: ``.venv/bin/python tests/benchmarks/bench_extraction.py`` (or ``make benchmark``).
+Run: ``PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_extraction.py`` (or ``make benchmark``).
 
 For every generated study drawing with a true silhouette in study/ground_truth,
 and every real drawing with a reference mask in ../shared/drawings/masks, it
@@ -14,6 +14,7 @@ stage) and reported once.
 """
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -24,32 +25,34 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
+from doodlewalk.extraction.baselines import baseline_adaptive_floodfill, baseline_gray_gaussian
+from doodlewalk.extraction.extract import extract, write_outputs
+from doodlewalk.extraction.photo import PhotoError, open_photo
+from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
 
-import extract_drawing as ed  # noqa: E402
-from doodlewalk.photo import open_photo  # noqa: E402
+REPO = Path(__file__).resolve().parents[2]
 
 
 def iou(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.count_nonzero(a & b)) / max(1, np.count_nonzero(a | b))
 
 
-def timed_extraction(photo: Path, out: Path, settings: ed.ExtractionSettings) -> tuple[np.ndarray, float]:
+def timed_extraction(photo: Path, out: Path, settings: ExtractionSettings) -> tuple[np.ndarray, float]:
     """The mask and the seconds of one extraction, outputs written."""
     start = time.perf_counter()
-    result = ed.extract(photo, settings)
-    ed.write_outputs(result, out / "mask.png", out / "sprite.png")
+    result = extract(photo, settings)
+    write_outputs(result, out / "mask.png", out / "sprite.png")
     return result["mask"], time.perf_counter() - start
 
 
 def startup_seconds() -> float:
     """Seconds for a fresh interpreter to import the extraction stage (median of 3)."""
-    code = f"import sys; sys.path.insert(0, {str(REPO / 'scripts')!r}); import extract_drawing"
+    code = "import extract_drawing"
+    env = {**os.environ, "PYTHONPATH": str(REPO / "scripts")}
     times = []
     for _ in range(3):
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-c", code], check=True)
+        subprocess.run([sys.executable, "-c", code], check=True, env=env)
         times.append(time.perf_counter() - start)
     return statistics.median(times)
 
@@ -71,7 +74,7 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--drawings", type=Path, default=REPO / "study" / "drawings")
     parser.add_argument("--shared", type=Path, default=REPO.parent / "shared" / "drawings")
     args = parser.parse_args(argv)
-    settings = ed.ExtractionSettings()
+    settings = ExtractionSettings()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         # Warm up: the first call pays for library initialisation, not the stage.
@@ -82,7 +85,7 @@ def main(argv: list[str]) -> int:
             try:
                 mask, seconds = timed_extraction(photo, Path(tmp), settings)
                 ours = iou(mask, truth)
-            except (ed.RefusedDrawing, ed.PhotoError) as error:
+            except (RefusedDrawing, PhotoError) as error:
                 ours, seconds = 0.0, float("nan")
                 print(f"  refused {photo.name}: {error}")
             rgb = open_photo(photo).rgb
@@ -92,8 +95,8 @@ def main(argv: list[str]) -> int:
                     photo.name,
                     max(rgb.shape[:2]),
                     ours,
-                    iou(ed.baseline_gray_gaussian(rgb), truth),
-                    iou(ed.baseline_adaptive_floodfill(rgb), truth),
+                    iou(baseline_gray_gaussian(rgb), truth),
+                    iou(baseline_adaptive_floodfill(rgb), truth),
                     seconds,
                 )
             )

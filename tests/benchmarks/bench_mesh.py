@@ -116,7 +116,7 @@ def photo_items(photo: Path, folder: Path) -> list[tuple[str, Path, Path | None,
     """The 4032 x 3024 sets: the real phone photo extracted (untimed), and a generated silhouette upscaled."""
     items = []
     if photo.exists():
-        import extract_drawing
+        from doodlewalk.extraction import extract as extract_drawing
 
         result = extract_drawing.extract(photo, extract_drawing.ExtractionSettings())
         extract_drawing.write_outputs(result, folder / "photo_mask.png", folder / "photo_sprite.png")

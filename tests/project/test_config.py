@@ -8,7 +8,7 @@ import yaml
 
 import choose_motion
 import export_character
-import extract_drawing
+from doodlewalk.extraction import settings as extract_drawing
 import render_preview
 import skeletonize_drawing
 import triangulate_drawing

@@ -177,7 +177,7 @@ def study_character(name: str, folder: Path, cells_per_side: int = 60, photo: Pa
     The mesh is a grid triangulation (cells of 1/``cells_per_side`` of the character's longer
     side, covering every mask pixel), standing in for mesh.obj; the sprite is the real one.
     """
-    import extract_drawing
+    from doodlewalk.extraction import extract as extract_drawing
     import skeletonize_drawing
 
     photo = photo or next(STUDY_DRAWINGS.glob(f"{name}.*"))

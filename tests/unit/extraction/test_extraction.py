@@ -1,16 +1,23 @@
 """Extraction: the character cut out of a photo, on synthetic pages and real drawings."""
 
 import dataclasses
+import os
+import subprocess
+import sys
 
 import cv2
 import numpy as np
 import pytest
 from PIL import Image
 
-import extract_drawing as ed
-from doodlewalk.formats import mask_png
+from doodlewalk.extraction.baselines import baseline_gray_gaussian
+from doodlewalk.extraction.extract import extract, find_character, write_outputs
+from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.sprite import make_sprite
+from doodlewalk.formats import character_json, mask_png
+from support import REPO, bad_inputs
 
-SETTINGS = ed.ExtractionSettings()
+SETTINGS = ExtractionSettings()
 
 
 def iou(a, b):
@@ -54,16 +61,16 @@ def test_yellow_crayon_outline_is_found_and_filled(tmp_path):
     page = paper()
     truth = draw_outline_person(page, (250, 220, 60))
     path = save_jpeg(tmp_path, "yellow.jpg", page)
-    mask = ed.extract(path, SETTINGS)["mask"]
+    mask = extract(path, SETTINGS)["mask"]
     assert iou(mask, truth) > 0.93
-    gray = ed.baseline_gray_gaussian(page)
+    gray = baseline_gray_gaussian(page)
     assert iou(gray, truth) < iou(mask, truth), "colour must do better than gray on yellow"
 
 
 def test_an_outline_with_a_gap_is_still_filled(tmp_path):
     page = paper(seed=1)
     truth = draw_outline_person(page, (40, 40, 160), gap=14)
-    mask = ed.extract(save_jpeg(tmp_path, "gap.jpg", page), SETTINGS)["mask"]
+    mask = extract(save_jpeg(tmp_path, "gap.jpg", page), SETTINGS)["mask"]
     assert mask[300, 400], "the body's inside belongs to the character"
     assert iou(mask, truth) > 0.93
 
@@ -71,7 +78,7 @@ def test_an_outline_with_a_gap_is_still_filled(tmp_path):
 def test_the_space_between_two_legs_stays_outside(tmp_path):
     page = paper(seed=2)
     draw_outline_person(page, (30, 30, 30))
-    mask = ed.extract(save_jpeg(tmp_path, "legs.jpg", page), SETTINGS)["mask"]
+    mask = extract(save_jpeg(tmp_path, "legs.jpg", page), SETTINGS)["mask"]
     assert not mask[520, 400]
 
 
@@ -81,7 +88,7 @@ def test_specks_and_text_beside_the_character_are_dropped(tmp_path):
     cv2.putText(page, "Tom", (620, 560), cv2.FONT_HERSHEY_SCRIPT_SIMPLEX, 1.2, (40, 40, 40), 2)
     for x, y in [(80, 80), (700, 100), (100, 500)]:
         cv2.circle(page, (x, y), 3, (50, 50, 50), -1)
-    result = ed.extract(save_jpeg(tmp_path, "text.jpg", page), SETTINGS)
+    result = extract(save_jpeg(tmp_path, "text.jpg", page), SETTINGS)
     assert iou(result["mask"], truth) > 0.93
     assert len(result["record"]["candidates"]) >= 2, "the text is recorded as another candidate"
 
@@ -93,8 +100,8 @@ def test_blank_noise_and_tiny_pages_are_refused(tmp_path):
     cv2.circle(tiny_page, (400, 300), 6, (20, 20, 20), -1)
     tiny = save_jpeg(tmp_path, "tiny.jpg", tiny_page)
     for path, words in [(blank, "blank"), (noise, "no clear character"), (tiny, "too small")]:
-        with pytest.raises(ed.RefusedDrawing) as error:
-            ed.extract(path, SETTINGS)
+        with pytest.raises(RefusedDrawing) as error:
+            extract(path, SETTINGS)
         assert path.name in str(error.value) and words in str(error.value), str(error.value)
 
 
@@ -103,18 +110,18 @@ def test_alpha_channel_gives_the_mask_and_full_transparency_is_refused(tmp_path)
     cv2.circle(rgba, (150, 150), 80, (200, 30, 30, 255), -1)
     path = tmp_path / "cut.png"
     Image.fromarray(rgba).save(path)
-    mask = ed.extract(path, SETTINGS)["mask"]
+    mask = extract(path, SETTINGS)["mask"]
     assert iou(mask, rgba[:, :, 3] > 0) > 0.97
     clear = tmp_path / "clear.png"
     Image.fromarray(np.zeros((300, 300, 4), np.uint8)).save(clear)
-    with pytest.raises(ed.RefusedDrawing, match="transparent"):
-        ed.extract(clear, SETTINGS)
+    with pytest.raises(RefusedDrawing, match="transparent"):
+        extract(clear, SETTINGS)
 
 
 def test_sprite_is_cropped_rgba_with_alpha_from_the_mask(tmp_path):
     page = paper(seed=7)
     draw_outline_person(page, (30, 30, 30))
-    result = ed.extract(save_jpeg(tmp_path, "s.jpg", page), SETTINGS)
+    result = extract(save_jpeg(tmp_path, "s.jpg", page), SETTINGS)
     x0, y0, x1, y1 = result["record"]["sprite_box"]
     sprite = result["sprite"]
     assert sprite.shape == (y1 - y0, x1 - x0, 4)
@@ -128,8 +135,8 @@ def test_outputs_are_byte_identical_across_runs(tmp_path):
     path = save_jpeg(tmp_path, "d.jpg", page)
     outputs = []
     for run in range(2):
-        result = ed.extract(path, SETTINGS)
-        ed.write_outputs(result, tmp_path / f"m{run}.png", tmp_path / f"s{run}.png")
+        result = extract(path, SETTINGS)
+        write_outputs(result, tmp_path / f"m{run}.png", tmp_path / f"s{run}.png")
         outputs.append(((tmp_path / f"m{run}.png").read_bytes(), (tmp_path / f"s{run}.png").read_bytes()))
     assert outputs[0] == outputs[1]
     mask = mask_png.read(tmp_path / "m0.png")
@@ -140,7 +147,13 @@ def test_outputs_are_byte_identical_across_runs(tmp_path):
 def test_refused_drawing_writes_only_its_record(tmp_path):
     bad = tmp_path / "bad.png"
     bad.write_bytes(b"")
-    record = ed.find_character(bad, tmp_path / "character.json", SETTINGS)
+    command = [sys.executable, str(REPO / "scripts" / "find_character.py"), str(bad),
+               "--record", str(tmp_path / "character.json")]
+    env = {**os.environ, "PYTHONPATH": str(REPO / "scripts")}
+    done = subprocess.run(command, env=env, capture_output=True, text=True)
+    assert done.returncode == 1, done.stderr
+    record = character_json.read(tmp_path / "character.json")
+    assert record == find_character(bad, SETTINGS)
     assert record["status"] == "refused" and "empty" in record["reason"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.png", "character.json"]
 
@@ -148,13 +161,13 @@ def test_refused_drawing_writes_only_its_record(tmp_path):
 @pytest.mark.parametrize("name", ["char1_crowned_boy", "char2_ballerina", "char6_pig_crop"])
 def test_real_drawings_agree_with_reference_masks(shared_drawings, name):
     """Golden check: IoU at least 0.95 against AnimatedDrawings' masks of real drawings."""
-    mask = ed.extract(shared_drawings / "photos" / f"{name}.png", SETTINGS)["mask"]
+    mask = extract(shared_drawings / "photos" / f"{name}.png", SETTINGS)["mask"]
     reference = cv2.imread(str(shared_drawings / "masks" / f"{name}.png"), cv2.IMREAD_GRAYSCALE) > 127
     assert iou(mask, reference) >= 0.95
 
 
 def test_exif_rotated_phone_photo_gives_an_upright_mask(shared_drawings):
-    result = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS, with_sprite=False)
+    result = extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS, with_sprite=False)
     assert result["mask"].shape == (4032, 3024)
     assert result["record"]["exif_orientation"] == 6
 
@@ -168,7 +181,7 @@ def test_a_table_around_the_paper_is_not_the_character(tmp_path):
     table = np.zeros((600, 800), bool)
     table[:, :40] = table[:, -50:] = table[:30, :] = table[-35:, :] = True
     page[table] = wood[table]
-    mask = ed.extract(save_jpeg(tmp_path, "table.jpg", page), SETTINGS)["mask"]
+    mask = extract(save_jpeg(tmp_path, "table.jpg", page), SETTINGS)["mask"]
     assert iou(mask, truth) > 0.9
 
 
@@ -181,13 +194,13 @@ def test_a_circle_left_open_with_a_face_inside_is_filled(tmp_path):
     cv2.circle(canvas, (450, 270), 12, 1, -1)
     cv2.ellipse(canvas, (400, 330), (50, 25), 0, 20, 160, 1, 5)
     page[canvas > 0] = (200, 30, 150)
-    mask = ed.extract(save_jpeg(tmp_path, "open.jpg", page), SETTINGS)["mask"]
+    mask = extract(save_jpeg(tmp_path, "open.jpg", page), SETTINGS)["mask"]
     assert mask[300, 400] and mask[200, 400], "the inside of the open circle belongs to the character"
 
 
 def test_sprite_of_a_phone_photo_is_capped_and_lines_up_with_the_mask(shared_drawings):
     """The sprite is a texture of at most sprite_max_px; scaled back it covers the mask exactly."""
-    result = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS)
+    result = extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS)
     x0, y0, x1, y1 = result["record"]["sprite_box"]
     sprite, scale = result["sprite"], result["record"]["sprite_scale"]
     assert max(sprite.shape[:2]) == SETTINGS.sprite_max_px
@@ -195,7 +208,7 @@ def test_sprite_of_a_phone_photo_is_capped_and_lines_up_with_the_mask(shared_dra
     back = cv2.resize(sprite[:, :, 3], (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR) > 127
     assert iou(back, result["mask"][y0:y1, x0:x1]) > 0.97
     # The colour is the photo's: a capped sprite equals the full-resolution one, downscaled.
-    full = ed.extract(shared_drawings / "photos" / "garlic_photo_rotated.png", dataclasses.replace(SETTINGS, sprite_max_px=0))
+    full = extract(shared_drawings / "photos" / "garlic_photo_rotated.png", dataclasses.replace(SETTINGS, sprite_max_px=0))
     small = cv2.resize(full["sprite"][:, :, :3], sprite.shape[1::-1], interpolation=cv2.INTER_AREA)
     inside = sprite[:, :, 3] == 255
     assert np.abs(small[inside].astype(int) - sprite[:, :, :3][inside].astype(int)).mean() < 6
@@ -203,7 +216,7 @@ def test_sprite_of_a_phone_photo_is_capped_and_lines_up_with_the_mask(shared_dra
 
 def test_a_speech_bubble_beside_the_character_is_another_candidate(shared_drawings):
     """Regression: the robot's "Hello!" bubble, a little apart from its head, was joined to the robot."""
-    result = ed.extract(shared_drawings / "photos" / "robot_speech_bubble.png", SETTINGS, with_sprite=False)
+    result = extract(shared_drawings / "photos" / "robot_speech_bubble.png", SETTINGS, with_sprite=False)
     x0, y0, x1, y1 = result["record"]["character"]["bbox"]
     assert x1 < 760, "the bubble (right of x = 760) is not part of the robot"
     assert len(result["record"]["candidates"]) >= 2
@@ -215,25 +228,21 @@ def test_sprite_of_a_character_filling_the_whole_photo():
     rgb.setflags(write=False)
     mask = np.zeros((60, 80), bool)
     mask[5:55, 5:75] = True
-    sprite = ed.make_sprite(rgb, mask, (0, 0, 80, 60))
+    sprite = make_sprite(rgb, mask, (0, 0, 80, 60))
     assert sprite.shape == (60, 80, 4) and sprite[30, 40, 3] == 255 and sprite[0, 0, 3] == 0
 
 
 @pytest.mark.parametrize("maker, words", [("handwriting", "none stands out"), ("black_page", "dark all over")])
 def test_pages_without_a_character_are_refused_with_their_own_reason(tmp_path, maker, words):
-    import bad_inputs
-
     filename, data = getattr(bad_inputs, maker)()
     path = tmp_path / filename
     path.write_bytes(data)
-    with pytest.raises(ed.RefusedDrawing, match=words):
-        ed.extract(path, ed.ExtractionSettings(), with_sprite=False)
+    with pytest.raises(RefusedDrawing, match=words):
+        extract(path, ExtractionSettings(), with_sprite=False)
 
 
 def test_two_characters_of_a_size_are_not_a_page_of_lookalikes(tmp_path):
-    import bad_inputs
-
     filename, data = bad_inputs.two_of_a_size()
     (tmp_path / filename).write_bytes(data)
-    record = ed.extract(tmp_path / filename, ed.ExtractionSettings(), with_sprite=False)["record"]
+    record = extract(tmp_path / filename, ExtractionSettings(), with_sprite=False)["record"]
     assert record["status"] == "accepted" and len(record["candidates"]) >= 2

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from doodlewalk.photo import PhotoError, PhotoLimits, open_photo
+from doodlewalk.extraction.photo import PhotoError, PhotoLimits, open_photo
 
 
 def save(tmp_path, name, image, **options):
