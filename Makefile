@@ -73,7 +73,7 @@ test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow" tests/unit tests/project
 
 benchmark: $(STAMP)
-	$(BIN)/python tests/benchmarks/bench_extraction.py
+	PYTHONPATH=scripts $(BIN)/python tests/benchmarks/bench_extraction.py
 
 lock:
 	rm -rf .lock-venv
