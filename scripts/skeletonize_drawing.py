@@ -89,7 +89,7 @@ if __package__ in (None, ""):
 from doodlewalk.formats import character_json, mask_png, skeleton_json  # noqa: E402
 from doodlewalk.formats.files import write_png  # noqa: E402
 from doodlewalk.settings_options import add_settings_options, settings_from_options  # noqa: E402
-from doodlewalk import body_parts  # noqa: E402
+from doodlewalk.skeleton import body_parts  # noqa: E402
 
 log = logging.getLogger("skeletonize_drawing")
 

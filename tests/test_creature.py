@@ -395,7 +395,7 @@ def test_a_body_that_is_one_chain_supports_on_its_whole_length():
     points = [(0, 100), (40, 100), (80, 100), (110, 70), (120, 30)]
     doc = creature.skeleton_from_points("snake", points, [(i, i + 1) for i in range(4)], 1, 20.0)
     assert creature.plan_creature(doc).carried.tolist() == [False] * 4
-    from doodlewalk import body_parts
+    from doodlewalk.skeleton import body_parts
     parts = body_parts.body_parts(doc)
     assert parts.one_chain and parts.carried.any(), "the gait measures' rule still sees the raised head"
     assert parts.roles() == ["support"] * 4

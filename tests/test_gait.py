@@ -12,7 +12,7 @@ import pytest
 
 from doodlewalk import creature, gait
 from doodlewalk.formats import motion_json
-from doodlewalk.body_parts import body_parts, limb_chains, part_extents
+from doodlewalk.skeleton.body_parts import body_parts, limb_chains, part_extents
 
 from support import REPO  # noqa: E402
 GAIT_REFERENCE = REPO.parent / "shared" / "reference" / "gait_measures.py"

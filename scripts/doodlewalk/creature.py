@@ -117,7 +117,7 @@ import numpy as np
 import Box2D
 from Box2D import _Box2D
 
-from doodlewalk import body_parts
+from doodlewalk.skeleton import body_parts
 
 # Unbound SWIG functions: calling them through ``map`` avoids a Python-level property lookup
 # per joint and per body in the inner loop (the bottleneck, not Box2D itself).

@@ -39,7 +39,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from doodlewalk.body_parts import body_parts, part_extents
+from doodlewalk.skeleton.body_parts import body_parts, part_extents
 
 MAX_TILT_DEG = 45.0
 """Largest root turn (degrees) of an upright motion."""

@@ -35,7 +35,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 
 from doodlewalk import gait  # noqa: E402
 from doodlewalk.formats.files import figure_png, read_json, write_bytes  # noqa: E402
-from doodlewalk.body_parts import body_parts, part_extents  # noqa: E402
+from doodlewalk.skeleton.body_parts import body_parts, part_extents  # noqa: E402
 
 STRIP_FRAMES = 6
 SUPPORT_COLOUR, CARRIED_COLOUR, TRUNK_COLOUR = "#3182ce", "#ed8936", "#48bb78"
