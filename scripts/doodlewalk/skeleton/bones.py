@@ -1,0 +1,288 @@
+"""Bones from branches (steps 8 and 9 of :mod:`doodlewalk.skeleton`), full-resolution pixels.
+
+Each branch's pixel path is split at its bends and into pieces no longer than the longest
+bone; bones that leave the silhouette are split, too-short bones merged or contracted; a
+blob without limbs gets its principal axis as a bone.
+"""
+
+import numpy as np
+
+from doodlewalk.skeleton.inside import Ridge, inside_fraction
+from doodlewalk.skeleton.silhouette import Frame
+
+
+def chord_deviation(path: np.ndarray, i: int, k: int) -> np.ndarray:
+    """Distances of ``path[i..k]`` from the straight chord ``path[i]``-``path[k]`` (same units)."""
+    p, q = path[i], path[k]
+    d = q - p
+    L = np.hypot(*d)
+    seg = path[i : k + 1] - p
+    if L < 1e-9:
+        return np.hypot(*seg.T)
+    return np.abs(seg[:, 0] * d[1] - seg[:, 1] * d[0]) / L
+
+
+def split_indices(path: np.ndarray, mask: np.ndarray, min_len: float, max_len: float, bend: float,
+                   min_inside: float) -> list[int]:
+    """Indices into ``path`` (full-res px) where a branch is split into bones, ends included."""
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+
+    def deviation(i, k):
+        return chord_deviation(path, i, k)
+
+    def bends(i, k):
+        if k - i < 2:
+            return [i, k]
+        dev = deviation(i, k)
+        m = i + int(np.argmax(dev))
+        if dev.max() > bend and cum[m] - cum[i] >= min_len and cum[k] - cum[m] >= min_len:
+            return bends(i, m)[:-1] + bends(m, k)
+        return [i, k]
+
+    idx = bends(0, len(path) - 1)
+    # equal splitting of long pieces, at points on the path
+    out = [idx[0]]
+    for i, k in zip(idx[:-1], idx[1:]):
+        L = cum[k] - cum[i]
+        n = int(np.ceil(L / max_len - 1e-9)) if L > max_len else 1
+        for j in range(1, n):
+            target = cum[i] + L * j / n
+            out.append(int(np.clip(np.searchsorted(cum, target), i + 1, k - 1)) if k - i > 1 else k)
+        out.append(k)
+    out = sorted(set(out))
+
+    # Inside check: a piece whose chord leaves the silhouette is split where the path is
+    # farthest from the chord when that point is a real corner; along a wobbly thin stroke
+    # (no clear corner) it is cut greedily into the fewest chords that stay inside, each
+    # reaching as far along the path as it can (binary search on the end point).
+    def ok(i, k):
+        return k - i < 2 or inside_fraction(mask, path[i], path[k]) >= min_inside
+
+    def inside(i, k):
+        if ok(i, k):
+            return [i, k]
+        m = i + int(np.argmax(deviation(i, k)))
+        if m not in (i, k) and ok(i, m) and ok(m, k):
+            return [i, m, k]
+        out, start = [i], i
+        while not ok(start, k):
+            lo, hi = start + 1, k  # ok(start, lo) holds, ok(start, hi) does not
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                if ok(start, mid):
+                    lo = mid
+                else:
+                    hi = mid
+            out.append(lo)
+            start = lo
+        return out + [k]
+
+    final = [out[0]]
+    for i, k in zip(out[:-1], out[1:]):
+        final += inside(i, k)[1:]
+
+    # Minimum length: merge a too-short bone with its shorter neighbour (dropping the
+    # split point between them) wherever the merged straight bone is still inside.
+    def chord(i, k):
+        return float(np.hypot(*(path[k] - path[i])))
+
+    while len(final) > 2:
+        pieces = sorted((chord(final[m], final[m + 1]), m) for m in range(len(final) - 1))
+        merged = False
+        for length, m in pieces:
+            if length >= min_len:
+                break
+            # candidate split points to drop: final[m] (merge with left), final[m + 1] (right)
+            options = []
+            if m > 0:
+                options.append((chord(final[m - 1], final[m + 1]), m))
+            if m + 1 < len(final) - 1:
+                options.append((chord(final[m], final[m + 2]), m + 1))
+            for _, drop in sorted(options):
+                frac = inside_fraction(mask, path[final[drop - 1]], path[final[drop + 1]])
+                # also accept a merge that is more inside than the pieces it replaces: where the
+                # blur at the working size bridged a gap of the full-resolution silhouette, a
+                # tiny bone across the gap is the worst offender
+                before = min(inside_fraction(mask, path[final[drop - 1]], path[final[drop]]),
+                             inside_fraction(mask, path[final[drop]], path[final[drop + 1]]))
+                if frac >= min_inside or (before < 0.95 <= frac):
+                    del final[drop]
+                    merged = True
+                    break
+            if merged:
+                break
+        if not merged:
+            break
+    return final
+
+
+def principal_axis(work: np.ndarray, frame: Frame, margin: float) -> tuple[np.ndarray, np.ndarray]:
+    """The silhouette's principal axis through its centroid, outline to outline (full-res px)."""
+    ys, xs = np.nonzero(work)
+    c = np.array([xs.mean(), ys.mean()])
+    pts = np.stack([xs, ys], axis=1) - c
+    if len(pts) > 1:
+        _, vecs = np.linalg.eigh(np.cov(pts.T) + 1e-9 * np.eye(2))
+        d = vecs[:, -1]
+    else:
+        d = np.array([1.0, 0.0])
+    if d[0] < 0 or (d[0] == 0 and d[1] < 0):
+        d = -d
+    h, w = work.shape
+    ends = []
+    for sign in (-1.0, 1.0):
+        t, last = 0.0, 0.0
+        while True:
+            t += 0.5
+            q = c + sign * t * d
+            xi, yi = int(round(q[0])), int(round(q[1]))
+            if not (0 <= xi < w and 0 <= yi < h) or not work[yi, xi]:
+                break
+            last = t
+        ends.append(c + sign * max(last - margin, 0.5) * d)
+    return frame.to_full(np.array(ends)), frame.to_full(c)
+
+
+def repair_outside(mask, pts, bones, min_inside, rounds: int = 64):
+    """Split bones whose straight segment leaves the silhouette at the pixel-path point
+    that keeps both halves most inside (full-res px), while that improves them."""
+    pts = [np.asarray(p, float) for p in pts]
+    bones = list(bones)
+    for _ in range(rounds):
+        bad = [(inside_fraction(mask, pts[a], pts[b]), i) for i, (a, b, _) in enumerate(bones)]
+        bad = [(f, i) for f, i in bad if f < min_inside and len(bones[i][2]) >= 3]
+        if not bad:
+            break
+        changed = False
+        for f, i in sorted(bad):
+            a, b, path = bones[i]
+            # candidates: points of the pixel path, and the silhouette's ridge near the middle
+            mid = 0.5 * (pts[a] + pts[b])
+            ridge_mid = Ridge(mask, max(2, int(0.5 * np.hypot(*(pts[b] - pts[a]))))).recentre(mid[None], force=True)[0]
+            path = np.vstack([path[:1], path[1:-1], path[-1:]]) if len(path) >= 2 else np.array([pts[a], pts[b]])
+            cand = [path[m] for m in np.unique(np.linspace(1, len(path) - 2, min(max(len(path) - 2, 0), 24)).round().astype(int))
+                    if 0 < m < len(path) - 1] + [ridge_mid]
+            # and a few silhouette pixels around the middle (a corner cut by a short bone)
+            half = 0.5 * float(np.hypot(*(pts[b] - pts[a])))
+            for ox in np.linspace(-half, half, 7):
+                for oy in np.linspace(-half, half, 7):
+                    q = np.floor(mid + (ox, oy)) + 0.5
+                    if inside_fraction(mask, q, q) >= 1.0:
+                        cand.append(q)
+            best = None
+            for q in cand:
+                score = min(inside_fraction(mask, pts[a], q), inside_fraction(mask, q, pts[b]))
+                if best is None or score > best[0]:
+                    best = (score, q)
+            if best is None or best[0] <= f:
+                continue
+            q = best[1]
+            dd = np.hypot(*(path - q).T)
+            m = int(np.argmin(dd))
+            if dd[m] > 1e-6 or m in (0, len(path) - 1):
+                path = np.vstack([path[:1], q[None], path[-1:]])
+                m = 1
+            pts.append(np.asarray(q, float).copy())
+            j = len(pts) - 1
+            bones[i] = (a, j, path[: m + 1])
+            bones.append((j, b, path[m:]))
+            changed = True
+            break
+        if not changed:
+            break
+    return np.array(pts), bones
+
+
+def merge_short_bones(mask, pts, bones, min_len, min_inside):
+    """Remove bones shorter than ``min_len`` (full-res px), shortest first, where possible.
+
+    A short bone is merged with its neighbour along a chain (its joint of
+    degree 2 is dropped) when the merged straight bone stays inside for
+    ``min_inside``; a short bone between two junctions is contracted to the
+    point of the two (or their midpoint) that keeps every bone there inside; a
+    short end bone at a junction (a stub of a limb) is dropped. Bones that
+    cannot be removed so are kept.
+    """
+    pts = np.array(pts, dtype=float)
+    bones = [tuple(b) for b in bones]
+    tried: set = set()
+
+    def blen(b):
+        return float(np.hypot(*(pts[b[1]] - pts[b[0]])))
+
+    def inside(a, b):
+        return inside_fraction(mask, pts[a], pts[b]) >= min_inside
+
+    while len(bones) > 1:
+        short = sorted((blen(b), i) for i, b in enumerate(bones) if blen(b) < min_len and (b[0], b[1]) not in tried)
+        if not short:
+            break
+        _, i = short[0]
+        a, b, path = bones[i]
+        tried.add((a, b))
+        inc: dict[int, list[int]] = {}
+        for k, (x, y, _) in enumerate(bones):
+            inc.setdefault(x, []).append(k)
+            inc.setdefault(y, []).append(k)
+        options = []  # (resulting length, kind, data)
+        for j in (a, b):
+            if len(inc[j]) == 2:
+                k = inc[j][0] if inc[j][1] == i else inc[j][1]
+                x, y, q = bones[k]
+                far = x if y == j else y
+                near = b if j == a else a
+                if inside(far, near):
+                    options.append((float(np.hypot(*(pts[far] - pts[near]))), "chain", (j, k, far, near)))
+        if options:
+            _, _, (j, k, far, near) = min(options, key=lambda o: o[0])
+            q = bones[k][2]
+            q = q if bones[k][1] == j else q[::-1]  # far -> j
+            p = path if a == j else path[::-1]  # j -> near
+            merged = (far, near, np.vstack([q, p[1:]]))
+            bones = [bb for n, bb in enumerate(bones) if n not in (i, k)] + [merged]
+            tried.clear()
+            continue
+        da, db = len(inc[a]), len(inc[b])
+        if min(da, db) == 1 and max(da, db) >= 3:
+            bones.pop(i)
+            tried.clear()
+            continue
+        if da >= 3 and db >= 3:
+            saved = (pts[a].copy(), pts[b].copy())
+            for target in (saved[0], saved[1], 0.5 * (saved[0] + saved[1])):
+                pts[a] = target
+                others = [(a if x == b else x, a if y == b else y, q) for n, (x, y, q) in enumerate(bones) if n != i]
+                if all(inside(x, y) for x, y, _ in others if a in (x, y)):
+                    bones = others
+                    tried.clear()
+                    break
+            else:
+                pts[a] = saved[0]
+                continue
+    return pts, bones
+
+
+def collapse_outside_stubs(mask, pts, bones, min_len, min_inside):
+    """Contract short bones (< ``min_len`` full-res px) that leave the silhouette.
+
+    Where the working-size blur filled a concave corner or bridged a narrow gap
+    of the full-resolution silhouette, a tiny bone can cross the outside; its
+    far joint is merged into its near joint (the one with the higher degree),
+    most-outside first, as long as at least one bone remains.
+    """
+    bones = list(bones)
+    while len(bones) > 1:
+        worst = None
+        for i, (a, b, _) in enumerate(bones):
+            length = float(np.hypot(*(pts[b] - pts[a])))
+            if length < min_len:
+                frac = inside_fraction(mask, pts[a], pts[b])
+                if frac < min_inside and (worst is None or frac < worst[0]):
+                    worst = (frac, i)
+        if worst is None:
+            return bones
+        a, b, path = bones.pop(worst[1])
+        deg = np.bincount(np.array([[x, y] for x, y, _ in bones] + [[a, b]]).ravel(), minlength=len(pts))
+        keep, gone = (a, b) if deg[a] >= deg[b] else (b, a)
+        bones = [(keep if x == gone else x, keep if y == gone else y, p) for x, y, p in bones]
+    return bones
