@@ -1,6 +1,6 @@
 """Benchmark of the skeletonization stage: limb-tip counts and speed.
 
-Usage: .venv/bin/python tests/benchmarks/bench_skeleton.py [GROUND_TRUTH_DIR] [--results DIR]
+Usage: PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_skeleton.py [GROUND_TRUTH_DIR] [--results DIR]
 
 For every generated study drawing (``study/ground_truth/<name>.png`` with its
 ``<name>.json`` giving ``n_limb_tips``) it reads the mask PNG, skeletonizes it
@@ -29,14 +29,24 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from doodlewalk.formats import mask_png
+from doodlewalk.skeleton.inside import inside_fraction
+from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.skeleton.skeletonize import skeletonize
+
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
-sys.path.insert(0, str(REPO / "tests"))
+SETTINGS = SkeletonSettings()
 
-import skeletonize_drawing as sk  # noqa: E402
-from doodlewalk.formats import mask_png  # noqa: E402
 
-SETTINGS = sk.SkeletonSettings()
+def stick_figure() -> np.ndarray:
+    """A synthetic stick figure (round head, torso, two arms, two legs), 420x320 px, as the
+    unit tests draw it: the warm-up, and the big mask's source without ground truth."""
+    img = np.zeros((420, 320), np.uint8)
+    cv2.circle(img, (160, 60), 38, 255, -1)
+    for p, q in [((160, 90), (160, 250)), ((160, 130), (60, 200)), ((160, 130), (260, 190)),
+                 ((160, 250), (100, 400)), ((160, 250), (225, 400))]:
+        cv2.line(img, p, q, 255, 16, cv2.LINE_AA)
+    return img > 127
 
 
 def timed(path: Path) -> tuple[dict, float, float]:
@@ -44,7 +54,7 @@ def timed(path: Path) -> tuple[dict, float, float]:
     start = time.perf_counter()
     mask = mask_png.read(path)
     read_ms = 1000 * (time.perf_counter() - start)
-    skeleton = sk.skeletonize(mask, SETTINGS, "bench")
+    skeleton = skeletonize(mask, SETTINGS, "bench")
     return skeleton, 1000 * (time.perf_counter() - start), read_ms
 
 
@@ -62,7 +72,7 @@ def violations(skeleton: dict, mask: np.ndarray) -> tuple[int, int]:
     bad_len = 0
     for b in skeleton["bones"]:
         a, c = b["joints"]
-        outside += sk.inside_fraction(mask, pts[a], pts[c]) < 0.95
+        outside += inside_fraction(mask, pts[a], pts[c]) < 0.95
         r = b["length"] / size
         bad_len += not (0.999 * SETTINGS.min_bone_length <= r <= 1.001 * SETTINGS.max_bone_length)
     return int(outside), int(bad_len)
@@ -97,7 +107,7 @@ def main(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     folder, results = args.ground_truth, args.results
     items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
-    sk.skeletonize(__import__("test_skeleton").stick_figure(), SETTINGS, "warm-up")  # imports, caches
+    skeletonize(stick_figure(), SETTINGS, "warm-up")  # imports, caches
     truth = {p.stem: int(json.loads(p.with_suffix(".json").read_text())["n_limb_tips"]) for p in items}
     if items:
         table("ground-truth silhouettes (study/ground_truth/<name>.png)", [(p.stem, p, truth[p.stem]) for p in items])
@@ -108,7 +118,7 @@ def main(argv: list[str]) -> int:
         print(f"(no ground truth in {folder})")
 
     source = items[0] if items else None
-    mask = mask_png.read(source) if source else __import__("test_skeleton").stick_figure()
+    mask = mask_png.read(source) if source else stick_figure()
     ys, xs = np.nonzero(mask)
     crop = mask[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1].astype(np.uint8) * 255
     scale = min(2800 / crop.shape[0], 3800 / crop.shape[1])

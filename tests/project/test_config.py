@@ -10,9 +10,9 @@ import choose_motion
 import export_character
 import extract_drawing
 import render_preview
-import skeletonize_drawing
 import triangulate_drawing
 from doodlewalk import creature, questionnaire, skinning
+from doodlewalk.skeleton.settings import SkeletonSettings
 
 from support import REPO  # noqa: E402
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
@@ -31,7 +31,7 @@ def dataclass_defaults(cls):
     "section, code_defaults",
     [
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
-        ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
+        ("skeleton", dataclass_defaults(SkeletonSettings)),
         ("mesh", dataclass_defaults(triangulate_drawing.MeshSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),

@@ -178,14 +178,15 @@ def study_character(name: str, folder: Path, cells_per_side: int = 60, photo: Pa
     side, covering every mask pixel), standing in for mesh.obj; the sprite is the real one.
     """
     import extract_drawing
-    import skeletonize_drawing
+    from doodlewalk.skeleton.settings import SkeletonSettings
+    from doodlewalk.skeleton.skeletonize import skeletonize
 
     photo = photo or next(STUDY_DRAWINGS.glob(f"{name}.*"))
     result = extract_drawing.extract(photo, extract_drawing.ExtractionSettings())
     folder.mkdir(parents=True, exist_ok=True)
     extract_drawing.write_outputs(result, folder / "mask.png", folder / "sprite.png")
     mask = result["mask"]
-    skeleton = skeletonize_drawing.skeletonize(mask, skeletonize_drawing.SkeletonSettings(), name.replace(".", "_"))
+    skeleton = skeletonize(mask, SkeletonSettings(), name.replace(".", "_"))
     box, scale = result["record"]["sprite_box"], result["record"]["sprite_scale"]
     sprite_png = (folder / "sprite.png").read_bytes()
     sprite_size = (result["sprite"].shape[1], result["sprite"].shape[0])
