@@ -9,10 +9,10 @@ import yaml
 import choose_motion
 import export_character
 from doodlewalk.extraction import settings as extract_drawing
-import skeletonize_drawing
 import triangulate_drawing
 from doodlewalk import creature, questionnaire, skinning
 from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.skeleton.settings import SkeletonSettings
 from doodlewalk.workflow import config_reference
 
 from support import REPO  # noqa: E402
@@ -32,7 +32,7 @@ def dataclass_defaults(cls):
     "section, code_defaults",
     [
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
-        ("skeleton", dataclass_defaults(skeletonize_drawing.SkeletonSettings)),
+        ("skeleton", dataclass_defaults(SkeletonSettings)),
         ("mesh", dataclass_defaults(triangulate_drawing.MeshSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
