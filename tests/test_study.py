@@ -11,11 +11,11 @@ import yaml
 from PIL import Image
 
 import check_responses
-import make_responses
 import plot_examples
 import plot_study
 import summarise_study
 from support import study_artifacts
+from support.study_artifacts import study_generator
 from doodlewalk.formats.files import ArtifactError, schema, write_json
 from doodlewalk.formats import mask_png, skeleton_json
 from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, EMOTION_VALENCE, LIKERT_KEYS, QUESTIONS,
@@ -67,6 +67,7 @@ def test_emotions_are_led_by_joy_and_fun_with_a_long_negative_tail(shipped):
 
 
 def test_the_generator_reproduces_the_shipped_file():
+    make_responses = study_generator("make_responses")
     rows = make_responses.make_responses(DRAWINGS[:38], seed=2020)
     assert make_responses.responses_csv(rows) == SHIPPED[0].read_bytes()
 

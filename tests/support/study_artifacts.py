@@ -3,8 +3,12 @@
 The mesh, GLB and preview stages are other helpers' work; these builders write tiny files in
 their formats (mesh.obj ``doodlewalk.mesh/1``, a glTF 2.0 binary with one skinned mesh and joints
 named ``bone_<id>``, an animated GIF) so the figure code is tested on what it will read.
+
+Also: the study's generators (``study/make_*.py``, run by hand, not by a rule) loaded as modules.
 """
 
+import importlib.util
+import sys
 from pathlib import Path
 
 import cv2
@@ -14,6 +18,18 @@ from scipy.spatial import Delaunay
 
 from doodlewalk import creature
 from doodlewalk.formats import character_json, mask_png, skeleton_json
+
+from support import REPO
+
+
+def study_generator(name: str):
+    """The generator ``study/<name>.py`` (``make_corpus``, ``make_responses``) as a module."""
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, REPO / "study" / f"{name}.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
 
 
 def creature_mask(skeleton: dict) -> np.ndarray:

@@ -18,7 +18,7 @@ orientation-corrected pixel frame of the photo, and the limb tips (see study/gro
 
 Usage::
 
-    .venv/bin/python scripts/make_corpus.py --out-drawings study/drawings \
+    .venv/bin/python study/make_corpus.py --out-drawings study/drawings \
         --out-truth study/ground_truth --seed 2020 --count 40
 
 All randomness comes from ``numpy.random.default_rng``; drawing ``i`` uses the integer seed

@@ -16,8 +16,10 @@ comments are assumed. Answers of one response are correlated (a more satisfied c
 agree more and to name positive emotions), drawn from a seeded generator, so the same seed
 gives the same bytes:
 
-    .venv/bin/python scripts/make_responses.py --drawings study/drawings \
+    PYTHONPATH=scripts .venv/bin/python study/make_responses.py --drawings study/drawings \
         --out study/responses/responses.csv --seed 2020
+
+(from the repository's root; it reads the questions from ``doodlewalk.questionnaire``).
 """
 
 import argparse
@@ -30,9 +32,9 @@ from typing import Sequence
 import numpy as np
 
 from doodlewalk.formats.files import write_bytes
+from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, DRAWING, PARTICIPANT, QUESTIONS,
+                                      SATISFACTION, TIMESTAMP)
 from doodlewalk.workflow.drawings import find_drawings
-from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, DRAWING, PARTICIPANT, QUESTIONS, SATISFACTION,
-                                      TIMESTAMP)
 
 RESPONSES = 38
 PARTICIPANTS = 26

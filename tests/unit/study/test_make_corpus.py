@@ -1,4 +1,4 @@
-"""Tests of scripts/make_corpus.py, the generator of the study's drawings, and of its output."""
+"""Tests of study/make_corpus.py, the generator of the study's drawings, and of its output."""
 
 import csv
 import io
@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 from PIL import Image, ImageOps
 
-import make_corpus as mc
+from support import REPO
+from support.study_artifacts import study_generator
 
-from support import REPO  # noqa: E402
+mc = study_generator("make_corpus")
 DRAWINGS = REPO / "study" / "drawings"
 TRUTH = REPO / "study" / "ground_truth"
 SMALL = (360, 480)          # (height, width) px: small canvases keep the tests fast
