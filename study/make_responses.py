@@ -19,7 +19,7 @@ gives the same bytes:
     PYTHONPATH=scripts .venv/bin/python study/make_responses.py --drawings study/drawings \
         --out study/responses/responses.csv --seed 2020
 
-(from the repository's root; it reads the questions from ``doodlewalk.questionnaire``).
+(from the repository's root; it reads the questions from ``doodlewalk.study.questionnaire``).
 """
 
 import argparse
@@ -32,8 +32,8 @@ from typing import Sequence
 import numpy as np
 
 from doodlewalk.formats.files import write_bytes
-from doodlewalk.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, DRAWING, PARTICIPANT, QUESTIONS,
-                                      SATISFACTION, TIMESTAMP)
+from doodlewalk.study.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, DRAWING, PARTICIPANT, QUESTIONS,
+                                            SATISFACTION, TIMESTAMP)
 from doodlewalk.workflow.drawings import find_drawings
 
 RESPONSES = 38

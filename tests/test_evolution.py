@@ -1,6 +1,5 @@
-"""Tests of the evolve_controller and plot_fitness stages."""
+"""Tests of the evolve_controller stage (plot_fitness's are in tests/unit/study/test_fitness_figures.py)."""
 
-import json
 import zipfile
 from types import SimpleNamespace
 
@@ -8,7 +7,6 @@ import numpy as np
 import pytest
 
 import evolve_controller as ec
-import plot_fitness
 from doodlewalk import creature
 from doodlewalk.formats import genome_npz, skeleton_json
 
@@ -105,16 +103,3 @@ def test_snakemake_and_command_line_entry_points(tmp_path, skeleton_file):
 def test_unknown_optimizer_setting_is_named(skeleton_file, tmp_path):
     with pytest.raises(KeyError, match="popsize"):
         ec.evolve_file(skeleton_file, tmp_path / "x.npz", {"evolution": {"popsize": 3}}, 0, 1)
-
-
-def test_plot_fitness(tmp_path, skeleton_file):
-    paths = []
-    for seed in (1, 2):
-        paths.append(tmp_path / f"seed{seed}.npz")
-        ec.evolve_file(skeleton_file, paths[-1], TINY, seed, 1)
-    png = tmp_path / "fitness.png"
-    plot_fitness.main([str(png)] + [str(p) for p in paths])
-    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    curves = plot_fitness.fitness_curves(paths)
-    assert [c["label"] for c in curves] == ["seed 1", "seed 2"]
-    assert json.loads(json.dumps([c["best"].tolist() for c in curves]))

@@ -10,9 +10,10 @@ import choose_motion
 import export_character
 from doodlewalk.extraction import settings as extract_drawing
 import triangulate_drawing
-from doodlewalk import creature, questionnaire, skinning
+from doodlewalk import creature, skinning
 from doodlewalk.preview.settings import PreviewSettings
 from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.study import questionnaire
 from doodlewalk.workflow import config_reference
 
 from support import REPO  # noqa: E402

@@ -4,10 +4,12 @@ The mesh, GLB and preview stages are other helpers' work; these builders write t
 their formats (mesh.obj ``doodlewalk.mesh/1``, a glTF 2.0 binary with one skinned mesh and joints
 named ``bone_<id>``, an animated GIF) so the figure code is tested on what it will read.
 
-Also: the study's generators (``study/make_*.py``, run by hand, not by a rule) loaded as modules.
+Also: the study's generators (``study/make_*.py``, run by hand, not by a rule) loaded as modules,
+whether bytes are a PNG figure, and made-up questionnaire responses.
 """
 
 import importlib.util
+import io
 import sys
 from pathlib import Path
 
@@ -18,6 +20,7 @@ from scipy.spatial import Delaunay
 
 from doodlewalk import creature
 from doodlewalk.formats import character_json, mask_png, skeleton_json
+from doodlewalk.study.questionnaire import LIKERT_KEYS
 
 from support import REPO
 
@@ -30,6 +33,19 @@ def study_generator(name: str):
         sys.modules[name] = module
         spec.loader.exec_module(module)
     return sys.modules[name]
+
+
+def is_png(data: bytes) -> bool:
+    """Whether ``data`` is a PNG image more than 100 pixels on each side (a figure, not a stub)."""
+    image = Image.open(io.BytesIO(data))
+    return image.format == "PNG" and min(image.size) > 100
+
+
+def responses_with(answers):
+    """Responses where question ``key`` takes the given answers in turn (others neutral)."""
+    n = len(next(iter(answers.values())))
+    return [{"drawing": f"d{i:02d}", "emotions": ["joy"], **{k: "Neutral" for k in LIKERT_KEYS},
+             **{k: v[i] for k, v in answers.items()}} for i in range(n)]
 
 
 def creature_mask(skeleton: dict) -> np.ndarray:

@@ -42,7 +42,7 @@ rule summarise_responses:
         mem_mb=500,
         runtime=5,
     script:
-        "../../scripts/summarise_study.py"
+        "../../scripts/summarise_responses.py"
 
 
 rule plot_likert:
@@ -65,7 +65,7 @@ rule plot_likert:
         mem_mb=1000,
         runtime=5,
     script:
-        "../../scripts/plot_study.py"
+        "../../scripts/plot_likert.py"
 
 
 rule plot_emotions:
@@ -89,7 +89,7 @@ rule plot_emotions:
         mem_mb=1000,
         runtime=5,
     script:
-        "../../scripts/plot_study.py"
+        "../../scripts/plot_emotions.py"
 
 
 rule summarise_timings:
@@ -123,7 +123,7 @@ rule summarise_timings:
         evolution=lookup(dpath="evolution", within=config),
         seeds=lookup(dpath="seeds", within=config),
     script:
-        "../../scripts/summarise_study.py"
+        "../../scripts/summarise_timings.py"
 
 
 rule plot_fitness_curves:
@@ -147,7 +147,7 @@ rule plot_fitness_curves:
         mem_mb=1000,
         runtime=5,
     script:
-        "../../scripts/plot_study.py"
+        "../../scripts/plot_fitness_curves.py"
 
 
 rule plot_satisfaction_examples:
@@ -173,7 +173,7 @@ rule plot_satisfaction_examples:
     params:
         frames=lookup(dpath="study/strip_frames", within=config),
     script:
-        "../../scripts/plot_examples.py"
+        "../../scripts/plot_satisfaction_examples.py"
 
 
 rule plot_pipeline:
@@ -199,4 +199,4 @@ rule plot_pipeline:
         physics=lookup(dpath="physics", within=config),
         frames=lookup(dpath="study/strip_frames", within=config),
     script:
-        "../../scripts/plot_examples.py"
+        "../../scripts/plot_pipeline.py"

@@ -3,8 +3,8 @@ title: doodlewalk questionnaire row
 description: >
   One row of a Google Forms export of the study's questionnaire (study/responses/*.csv), as a
   mapping from column header to cell text. The headers are the question texts of
-  scripts/doodlewalk/questionnaire.py (QUESTIONS); a test checks the two agree. The drawing's
-  existence is checked by scripts/check_responses.py, which knows the drawings folder.
+  scripts/doodlewalk/study/questionnaire.py (QUESTIONS); a test checks the two agree. The drawing's
+  existence is checked by doodlewalk.study.responses (rule check_responses), which knows the drawings folder.
   A row that does not follow this schema is reported with its file and line and left out.
 type: object
 additionalProperties: false

@@ -7,8 +7,8 @@ emotions in their own words. The forms were Google Forms; their CSV export has o
 question, headed by the question's text. ``QUESTIONS`` maps the short keys used in code and
 figures to those column headers (the wording is reconstructed: see study/responses/README.md).
 
-``scripts/check_responses.py`` reads the exports, checks every row against
-``workflow/schemas/questionnaire.schema.yaml`` and writes the rows that pass to
+:mod:`doodlewalk.study.responses` (the rule ``check_responses``) reads the exports, checks every
+row against ``workflow/schemas/questionnaire.schema.yaml`` and writes the rows that pass to
 ``results/study/responses.json`` (format ``doodlewalk.responses/1``), which every study figure reads.
 """
 

@@ -1,33 +1,26 @@
 """The study's tables: the paper's percentages beside ours, and the time each stage takes.
 
-Two rules use this script:
-
-* ``summarise_responses``: ``results/study/responses.json`` -> ``results/study/percentages.csv``
-  and ``percentages.md``: every percentage the paper reports (Lingens et al. 2020, section 5)
-  next to the one computed from the checked responses;
-* ``summarise_timings``: the rules' Snakemake benchmark files (``benchmarks/<rule>/...``, one
-  per job) -> ``results/study/timings.csv``, ``timings.md`` and ``timings.png``: mean and spread
-  of the wall time of each of the paper's three stage groups beside its reported time
-  (1.9 s extraction and skeleton, 64 s physics, 1.4 s triangulation and skinning).
+* percentages (rule ``summarise_responses``): every percentage the paper reports (Lingens et al.
+  2020, section 5) next to the one computed from the checked responses, as CSV and markdown;
+* timings (rule ``summarise_timings``): from the rules' Snakemake benchmark files
+  (``benchmarks/<rule>/...``, one per job), mean and spread of the wall time of each of the
+  paper's three stage groups beside its reported time (1.9 s extraction and skeleton, 64 s
+  physics, 1.4 s triangulation and skinning), as CSV, markdown and a figure.
 """
 
+from __future__ import annotations
 
-import argparse
 import csv
 import io
-import logging
 import math
-import sys
 import textwrap
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from doodlewalk.formats.files import ArtifactError, write_bytes
-from doodlewalk.questionnaire import is_positive, read_responses
-
-log = logging.getLogger("summarise_study")
+from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
+from doodlewalk.study.questionnaire import is_positive, read_responses
 
 # What the paper reports about its 38 responses: (statement, question key, answers counted, count, total, percent).
 PAPER_PERCENTAGES = (
@@ -222,13 +215,7 @@ def timings_markdown(rows: Sequence[Mapping[str, Any]], setting: str) -> str:
 
 def timings_png(rows: Sequence[Mapping[str, Any]], setting: str) -> bytes:
     """PNG bytes of ``timings_figure``."""
-    figure = timings_figure(rows, setting)
-    import matplotlib.pyplot as plt
-
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", metadata={"Software": None})
-    plt.close(figure)
-    return buffer.getvalue()
+    return figure_png(timings_figure(rows, setting))
 
 
 def timings_figure(rows: Sequence[Mapping[str, Any]], setting: str):
@@ -282,6 +269,12 @@ def evolution_setting(evolution: Mapping[str, Any], seeds: Sequence[int]) -> str
             f"{evolution['seconds']:g} s simulated, {len(seeds)} seed(s); the paper: 100, 40, 15 s, five seeds.")
 
 
+def benchmark_files(folder: str | Path) -> dict[str, list[str]]:
+    """Every timed rule's benchmark files under a ``benchmarks/`` folder (``<rule>/**/*.tsv``), by rule."""
+    root = Path(folder)
+    return {rule: sorted(str(p) for p in (root / rule).rglob("*.tsv")) for _, rules, _, _ in STAGES for rule in rules}
+
+
 def summarise_timings(benchmarks: Mapping[str, Sequence[str | Path]], setting: str, csv_path: str | Path,
                       markdown_path: str | Path, png_path: str | Path) -> list[dict]:
     """Read the benchmark files, write the timing table (CSV, markdown) and figure."""
@@ -291,57 +284,3 @@ def summarise_timings(benchmarks: Mapping[str, Sequence[str | Path]], setting: s
     write_bytes(markdown_path, timings_markdown(rows, setting).encode("utf-8"))
     write_bytes(png_path, timings_png(rows, setting))
     return rows
-
-
-# --------------------------------------------------------------------------------------
-# Entry points
-# --------------------------------------------------------------------------------------
-
-
-def run(snakemake) -> None:
-    """Snakemake entry point for the rules ``summarise_responses`` and ``summarise_timings``."""
-    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(levelname)s %(message)s")
-    if snakemake.rule == "summarise_responses":
-        rows = summarise_responses(snakemake.input.responses, snakemake.output.table, snakemake.output.markdown)
-        for row in rows:
-            log.info("%s: paper %s %%, computed %s %%", row["statement"], row["paper_percent"], row["percent"])
-    elif snakemake.rule == "summarise_timings":
-        benchmarks = {rule: list(files) for rule, files in snakemake.input.items()}
-        setting = evolution_setting(snakemake.params.evolution, snakemake.params.seeds)
-        rows = summarise_timings(benchmarks, setting, snakemake.output.table, snakemake.output.markdown,
-                                 snakemake.output.figure)
-        for row in rows:
-            log.info("%s: %d job(s), mean %s s, paper %s s", row["stage"], row["n"], row["mean_s"], row["paper_s"])
-    else:
-        raise ValueError(f"summarise_study.py does not know rule {snakemake.rule!r}")
-
-
-def main(argv: Sequence[str]) -> None:
-    """Command line: ``summarise_study.py percentages RESPONSES.json OUT.csv OUT.md`` or
-    ``summarise_study.py timings BENCHMARKS_DIR OUT.csv OUT.md OUT.png``."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    commands = parser.add_subparsers(dest="command", required=True)
-    percentages = commands.add_parser("percentages")
-    percentages.add_argument("responses")
-    percentages.add_argument("csv")
-    percentages.add_argument("markdown")
-    timings = commands.add_parser("timings")
-    timings.add_argument("benchmarks", help="the benchmarks/ folder")
-    timings.add_argument("csv")
-    timings.add_argument("markdown")
-    timings.add_argument("png")
-    args = parser.parse_args(argv)
-    if args.command == "percentages":
-        for row in summarise_responses(args.responses, args.csv, args.markdown):
-            print(f"{row['statement']}: paper {row['paper_percent']} %, computed {row['percent']} %")
-    else:
-        root = Path(args.benchmarks)
-        benchmarks = {rule: sorted(str(p) for p in (root / rule).rglob("*.tsv"))
-                      for _, rules, _, _ in STAGES for rule in rules}
-        summarise_timings(benchmarks, "Setting: as run.", args.csv, args.markdown, args.png)
-
-
-if "snakemake" in globals():
-    run(snakemake)  # noqa: F821
-elif __name__ == "__main__":
-    main(sys.argv[1:])

@@ -1,0 +1,88 @@
+"""The four Likert questions as diverging stacked bars (the paper's Figures 4 to 7; rule ``plot_likert``).
+
+Satisfaction above, the three agree statements below; each bar's segments run from the most
+negative answer (left) to the most positive (right), the neutral one split across zero.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from doodlewalk.formats.files import figure_png, write_bytes
+from doodlewalk.study.plotting import pyplot
+from doodlewalk.study.questionnaire import AGREEMENT, LIKERT_KEYS, SATISFACTION, TITLES, read_responses, scale_of
+
+# Most positive first; the diverging bars put the first two right of zero, the last two left.
+LEVEL_COLOURS = ("#1a5e9a", "#7fb3d5", "#bdbdbd", "#f1a385", "#b2182b")
+
+
+def likert_counts(responses: Sequence[Mapping[str, Any]]) -> dict[str, np.ndarray]:
+    """Per Likert question, the number of responses for each label (most positive first)."""
+    return {key: np.array([sum(row[key] == label for row in responses) for label in scale_of(key)])
+            for key in LIKERT_KEYS}
+
+
+def diverging_lefts(counts: np.ndarray) -> np.ndarray:
+    """Left edges (in responses) of the five stacked segments, centred on the neutral one.
+
+    The order on the axis is most negative ... most positive, left to right; the neutral
+    segment straddles zero, so everything right of zero leans positive.
+    """
+    ordered = counts[::-1].astype(float)  # most negative first, left to right
+    start = -(ordered[0] + ordered[1] + ordered[2] / 2.0)
+    return start + np.concatenate([[0.0], np.cumsum(ordered)[:-1]])
+
+
+def likert_png(counts: Mapping[str, np.ndarray]) -> bytes:
+    """PNG bytes: diverging stacked bars, satisfaction above, the three agree statements below."""
+    plt = pyplot()
+    total = int(max(c.sum() for c in counts.values())) if counts else 0
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(10.0, 5.0), dpi=110, height_ratios=[1, 3], sharex=True)
+    panels = ((top, ("satisfaction",), SATISFACTION),
+              (bottom, ("draw_more", "new_ideas", "prefer_animated"), AGREEMENT))
+    for axes, keys, scale in panels:
+        for y, key in enumerate(keys):
+            lefts = diverging_lefts(counts[key])
+            widths = counts[key][::-1]
+            for segment, (left, width) in enumerate(zip(lefts, widths)):
+                level = len(scale) - 1 - segment
+                axes.barh(y, width, left=left, height=0.6, color=LEVEL_COLOURS[level], edgecolor="white",
+                          label=scale[level] if y == 0 else None)
+                if width:
+                    dark = level in (0, len(scale) - 1)
+                    axes.text(left + width / 2, y, str(int(width)), ha="center", va="center", fontsize=8,
+                              color="white" if dark else "black")
+            positive = int(counts[key][:2].sum())
+            n = int(counts[key].sum())
+            share = f"{positive}/{n} = {100.0 * positive / n:.1f} %" if n else "—"
+            axes.text(1.01, y, f"{share}\n{'satisfied' if key == 'satisfaction' else 'agree'}",
+                      transform=axes.get_yaxis_transform(), va="center", fontsize=8)
+        axes.set_yticks(range(len(keys)), [TITLES[k] for k in keys], fontsize=8)
+        axes.set_ylim(len(keys) - 0.5, -0.5)
+        axes.axvline(0, color="black", linewidth=0.8)
+        handles, labels = axes.get_legend_handles_labels()
+        order = np.argsort([scale.index(label) for label in labels])
+        axes.legend([handles[i] for i in order], [labels[i] for i in order], fontsize=7, ncol=5,
+                    loc="lower center", bbox_to_anchor=(0.5, 1.0), frameon=False)
+        axes.grid(True, axis="x", alpha=0.3)
+    if total == 0:
+        bottom.text(0.5, 0.5, "no responses passed their check (see percentages.md)", ha="center", va="center",
+                    fontsize=11, color="0.4", transform=bottom.transAxes)
+    limit = max(total * 0.75, 1)
+    bottom.set_xlim(-limit, limit)
+    ticks = bottom.get_xticks()
+    bottom.set_xticks(ticks, [f"{abs(t):g}" for t in ticks])
+    bottom.set_xlim(-limit, limit)
+    bottom.set_xlabel("responses (negative answers left of 0, positive right; neutral split across 0)")
+    figure.suptitle(f"How the children answered the four questions with fixed answers ({total} responses)",
+                    fontsize=10)
+    figure.tight_layout()
+    return figure_png(figure)
+
+
+def plot_likert(responses_path: str | Path, output: str | Path) -> None:
+    """Read the checked responses and write the diverging Likert bars."""
+    write_bytes(output, likert_png(likert_counts(read_responses(responses_path)["responses"])))

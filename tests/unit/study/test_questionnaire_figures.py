@@ -1,0 +1,46 @@
+"""The questionnaire's figures: Likert bars (doodlewalk.study.likert) and word cloud (doodlewalk.study.emotions)."""
+
+import numpy as np
+import pytest
+
+from doodlewalk.formats.files import write_json
+from doodlewalk.study import emotions, likert
+from doodlewalk.study.questionnaire import EMOTION_VALENCE
+from doodlewalk.study.responses import check_responses, drawing_names
+from support import REPO
+from support.study_artifacts import is_png
+
+SHIPPED = sorted((REPO / "study" / "responses").glob("*.csv"))
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return check_responses([str(p) for p in SHIPPED], drawing_names(REPO / "study" / "drawings"))
+
+
+def test_emotions_are_led_by_joy_and_fun_with_a_long_negative_tail(shipped):
+    counts = emotions.emotion_counts(shipped["responses"])
+    assert [word for word, _ in counts[:5]] == ["joy", "fun", "surprise", "confusion", "laughter"]
+    tail = [(word, count) for word, count in counts[5:]]
+    negative = [word for word, count in tail if EMOTION_VALENCE.get(word) == "negative"]
+    assert len(negative) >= 6 and all(count <= 4 for _, count in tail)
+    assert all(1 <= len(row["emotions"]) <= 3 for row in shipped["responses"])
+
+
+def test_likert_and_word_cloud_figures(tmp_path, shipped):
+    path = tmp_path / "responses.json"
+    write_json(path, shipped)
+    likert.plot_likert(path, tmp_path / "likert.png")
+    emotions.plot_emotions(path, tmp_path / "emotions.png", tmp_path / "emotions.csv")
+    assert is_png((tmp_path / "likert.png").read_bytes()) and is_png((tmp_path / "emotions.png").read_bytes())
+    table = (tmp_path / "emotions.csv").read_text().splitlines()
+    assert table[0] == "emotion,valence,count" and table[1] == "joy,positive,21"
+    likert.plot_likert(path, tmp_path / "again.png")
+    assert (tmp_path / "again.png").read_bytes() == (tmp_path / "likert.png").read_bytes(), "same input, same bytes"
+
+
+def test_diverging_bars_are_centred_on_neutral():
+    lefts = likert.diverging_lefts(np.array([4, 3, 2, 1, 0]))  # most positive first
+    widths = np.array([0, 1, 2, 3, 4])  # drawn most negative first
+    assert lefts[2] == -1.0 and lefts[2] + widths[2] == 1.0
+    assert lefts[0] == -2.0 and lefts[-1] + widths[-1] == 8.0
