@@ -1,6 +1,6 @@
 """Benchmark of the triangulation stage: speed, IoU and triangle angles.
 
-Usage: .venv/bin/python tests/benchmarks/bench_mesh.py [--results DIR] [--shared DIR] [--photo PHOTO]
+Usage: PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_mesh.py [--results DIR] [--shared DIR] [--photo PHOTO]
 
 For each set of masks it runs the whole stage as the workflow does (read
 mask.png, triangulate, texture coordinates, write mesh.obj, draw and write
@@ -34,37 +34,42 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from doodlewalk.formats import character_json, mask_png, mesh_obj
+from doodlewalk.formats.files import read_json, write_json, write_png
+from doodlewalk.mesh.overlay import PICTURE_PNG
+from doodlewalk.mesh.quality import mesh_quality
+from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.mesh.stage import mesh_character
+from doodlewalk.mesh.triangulate import triangulate
+
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
-
-import triangulate_drawing as td  # noqa: E402
-from doodlewalk.formats.files import read_json, write_json  # noqa: E402
-from doodlewalk.formats import mask_png  # noqa: E402
-
-SETTINGS = td.MeshSettings()
+SETTINGS = MeshSettings()
 SHARED = REPO.parent / "shared" / "drawings"  # as tests/conftest.py finds it
 
 
 def character_record(mask: np.ndarray) -> dict:
     """A character.json record for a bare mask: the sprite box is the mask's bounding box, scale 1."""
     ys, xs = np.nonzero(mask)
-    return {"status": "accepted", "sprite_box": [int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1],
-            "sprite_scale": 1.0}
+    return {"status": "accepted", "reason": None, "source": "bench.png",
+            "sprite_box": [int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1], "sprite_scale": 1.0}
 
 
 def run_stage(mask_path: Path, record_path: Path, sprite_path: Path | None, out: Path) -> dict:
     """The stage as the workflow runs it; returns the mesh with its times (s) and quality."""
     start, cpu = time.perf_counter(), time.process_time()
-    mesh = td.process(mask_path, record_path, sprite_path, out / "mesh.obj", out / "mesh.png", "bench", SETTINGS)
+    sprite = None if sprite_path is None else cv2.imread(str(sprite_path), cv2.IMREAD_UNCHANGED)
+    mesh = mesh_character(mask_png.read(mask_path), character_json.read(record_path), sprite, "bench", SETTINGS)
+    mesh_obj.write(out / "mesh.obj", mesh["vertices_px"], mesh["uv"], mesh["triangles"], "bench", mesh["texture_size"])
+    write_png(out / "mesh.png", mesh["picture"], **PICTURE_PNG)
     stage_s, stage_cpu_s = time.perf_counter() - start, time.process_time() - cpu
     mask = mask_png.read(mask_path)
     start, cpu = time.perf_counter(), time.process_time()
-    td.triangulate(mask, SETTINGS)
+    triangulate(mask, SETTINGS)
     mesh_s, mesh_cpu_s = time.perf_counter() - start, time.process_time() - cpu
     start = time.perf_counter()
     mask_png.read(mask_path)
     read_s = time.perf_counter() - start
-    quality = td.mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
+    quality = mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
     return {"stage_s": stage_s, "stage_cpu_s": stage_cpu_s, "mesh_s": mesh_s, "mesh_cpu_s": mesh_cpu_s,
             "read_s": read_s, **quality}
 

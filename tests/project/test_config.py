@@ -9,8 +9,8 @@ import yaml
 import choose_motion
 import export_character
 from doodlewalk.extraction import settings as extract_drawing
-import triangulate_drawing
 from doodlewalk import creature, questionnaire, skinning
+from doodlewalk.mesh.settings import MeshSettings
 from doodlewalk.preview.settings import PreviewSettings
 from doodlewalk.skeleton.settings import SkeletonSettings
 from doodlewalk.workflow import config_reference
@@ -33,7 +33,7 @@ def dataclass_defaults(cls):
     [
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
         ("skeleton", dataclass_defaults(SkeletonSettings)),
-        ("mesh", dataclass_defaults(triangulate_drawing.MeshSettings)),
+        ("mesh", dataclass_defaults(MeshSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
         ("motion", dataclass_defaults(choose_motion.MotionSettings)),

@@ -1,6 +1,5 @@
-"""The triangulation stage (scripts/triangulate_drawing.py) and the mesh file format."""
+"""The mesh stage's triangulation (doodlewalk.mesh): generated shapes, the corpus and real drawings."""
 
-import json
 from functools import lru_cache
 from pathlib import Path
 
@@ -10,18 +9,23 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-import triangulate_drawing as td
-from doodlewalk.formats.files import ArtifactError, write_json
-from doodlewalk.formats import mask_png, mesh_obj
+from doodlewalk.formats import mask_png
+from doodlewalk.mesh.geometry import boundary_edges, triangle_areas, triangle_min_angles
+from doodlewalk.mesh.outline import trace_outline
+from doodlewalk.mesh.quality import mesh_quality, rasterize_mesh
+from doodlewalk.mesh.refine import delaunay_flips, non_delaunay_edges, smooth_interior
+from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.mesh.triangulate import triangulate
+from support import REPO
+from support.mask_shapes import creature, disc, ring, star
 
-from support import REPO  # noqa: E402
 TRUTH = REPO / "study" / "ground_truth"
-SETTINGS = td.MeshSettings()
+SETTINGS = MeshSettings()
 
 
 def check_targets(mask: np.ndarray, mesh: dict, iou: float = 0.98, good: float = 0.95) -> dict:
     """Assert the issue's quality targets for a mesh of ``mask``; return its quality numbers."""
-    quality = td.mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
+    quality = mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
     assert quality["degenerate"] == 0, quality
     assert quality["flipped"] == 0, quality
     assert SETTINGS.min_vertices <= quality["vertices"] <= SETTINGS.max_vertices, quality
@@ -37,7 +41,7 @@ def check_targets(mask: np.ndarray, mesh: dict, iou: float = 0.98, good: float =
 
 def boundary_loops(triangles: np.ndarray) -> int:
     """Number of closed boundary loops (outlines plus holes) of a triangle mesh."""
-    edges = td.boundary_edges(triangles)
+    edges = boundary_edges(triangles)
     parent = {int(v): int(v) for v in np.unique(edges)}
 
     def find(v):
@@ -62,37 +66,6 @@ def mask_components(mask: np.ndarray) -> tuple[int, int]:
 # --------------------------------------------------------------------------- generated shapes
 
 
-def disc(size: int, centre, radius: float) -> np.ndarray:
-    mask = np.zeros((size, size), np.uint8)
-    cv2.circle(mask, (int(centre[0] * 16), int(centre[1] * 16)), int(radius * 16), 1, -1, cv2.LINE_AA, shift=4)
-    return mask.astype(bool)
-
-
-def ring(size: int, centre, outer: float, inner: float) -> np.ndarray:
-    return disc(size, centre, outer) & ~disc(size, centre, inner)
-
-
-def star(size: int, points: int, outer: float, inner: float, turn: float) -> np.ndarray:
-    angles = turn + np.arange(2 * points) * np.pi / points
-    radii = np.where(np.arange(2 * points) % 2 == 0, outer, inner)
-    polygon = np.column_stack([size / 2 + radii * np.cos(angles), size / 2 + radii * np.sin(angles)])
-    mask = np.zeros((size, size), np.uint8)
-    cv2.fillPoly(mask, [np.round(polygon * 16).astype(np.int32)], 1, cv2.LINE_8, shift=4)
-    return mask.astype(bool)
-
-
-def creature(size: int, legs: int, width: int, gap: int) -> np.ndarray:
-    """A round body with ``legs`` straight legs ``width`` px wide, their feet ``gap`` px apart."""
-    mask = np.zeros((size, size), np.uint8)
-    cv2.ellipse(mask, (size // 2, size // 3), (size // 4, size // 6), 0, 0, 360, 1, -1)
-    pitch = width + gap
-    first = size // 2 - (legs - 1) * pitch // 2
-    for i in range(legs):
-        x = first + i * pitch
-        cv2.rectangle(mask, (x, size // 3), (x + width - 1, size - 10), 1, -1)
-    return mask.astype(bool)
-
-
 PROPERTY = settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
@@ -100,7 +73,7 @@ PROPERTY = settings(max_examples=12, deadline=None, suppress_health_check=[Healt
 @given(radius=st.floats(12, 140), dx=st.floats(-20, 20), dy=st.floats(-20, 20))
 def test_a_disc_is_covered_by_good_triangles(radius, dx, dy):
     mask = disc(320, (160 + dx, 160 + dy), radius)
-    mesh = td.triangulate(mask, SETTINGS)
+    mesh = triangulate(mask, SETTINGS)
     check_targets(mask, mesh)
     assert boundary_loops(mesh["triangles"]) == 1
 
@@ -112,11 +85,11 @@ def test_a_disc_is_covered_by_good_triangles(radius, dx, dy):
 @example(outer=146.15649305281835, hole=0.7724908021199857)
 def test_a_ring_keeps_its_hole(outer, hole):
     mask = ring(320, (160, 160), outer, outer * hole)
-    mesh = td.triangulate(mask, SETTINGS)
+    mesh = triangulate(mask, SETTINGS)
     check_targets(mask, mesh)
     assert boundary_loops(mesh["triangles"]) == 2
     # The hole's centre is not covered; the ring's middle is.
-    covered = td.rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
+    covered = rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
     assert not covered[160, 160]
     assert covered[160, int(160 + outer * (1 + hole) / 2)]
 
@@ -133,9 +106,9 @@ def test_a_ring_keeps_its_hole(outer, hole):
 @example(points=9, outer=84.39025457995378, inner=0.6301951253574223, turn=0.1645072664741013)
 def test_a_star_keeps_its_points(points, outer, inner, turn):
     mask = star(320, points, outer, outer * inner, turn)
-    mesh = td.triangulate(mask, SETTINGS)
+    mesh = triangulate(mask, SETTINGS)
     check_targets(mask, mesh)
-    covered = td.rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
+    covered = rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
     # Each point's tip region (10 % of the radius from the tip) is still covered: the mask's pixel
     # nearest the point on the tip's axis (the mask itself has it there, within 1.5 px) is in the mesh.
     rows, cols = np.nonzero(mask)
@@ -157,13 +130,13 @@ def test_interior_smoothing_keeps_the_outline_and_removes_slivers():
     points[inner] += rng.uniform(-4.0, 4.0, (int(inner.sum()), 2))
     quads = [(r * 12 + c, r * 12 + c + 1, (r + 1) * 12 + c + 1, (r + 1) * 12 + c) for r in range(11) for c in range(11)]
     triangles = np.array([t for a, b, c, d in quads for t in ([a, b, c], [a, c, d])])
-    triangles[td.triangle_areas(points, triangles) < 0] = triangles[td.triangle_areas(points, triangles) < 0][:, ::-1]
-    before = td.triangle_min_angles(points, triangles)
-    smoothed, after_triangles = td.smooth_interior(points, triangles, 3)
-    after = td.triangle_min_angles(smoothed, after_triangles)
+    triangles[triangle_areas(points, triangles) < 0] = triangles[triangle_areas(points, triangles) < 0][:, ::-1]
+    before = triangle_min_angles(points, triangles)
+    smoothed, after_triangles = smooth_interior(points, triangles, 3)
+    after = triangle_min_angles(smoothed, after_triangles)
     assert np.array_equal(smoothed[~inner], points[~inner])
-    assert np.all(td.triangle_areas(smoothed, after_triangles) > 0)
-    assert np.isclose(td.triangle_areas(smoothed, after_triangles).sum(), td.triangle_areas(points, triangles).sum())
+    assert np.all(triangle_areas(smoothed, after_triangles) > 0)
+    assert np.isclose(triangle_areas(smoothed, after_triangles).sum(), triangle_areas(points, triangles).sum())
     assert np.mean(after < 20) < np.mean(before < 20) and after.min() > before.min()
 
 
@@ -171,9 +144,9 @@ def test_interior_smoothing_keeps_the_outline_and_removes_slivers():
 @given(legs=st.integers(2, 6), width=st.integers(3, 12), gap=st.integers(2, 12))
 def test_thin_legs_stay_separate_and_keep_triangles_across(legs, width, gap):
     mask = creature(400, legs, width, gap)
-    mesh = td.triangulate(mask, SETTINGS)
+    mesh = triangulate(mask, SETTINGS)
     check_targets(mask, mesh, iou=0.97)
-    covered = td.rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
+    covered = rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
     pitch = width + gap
     first = 200 - (legs - 1) * pitch // 2
     row = 400 - 40  # near the feet
@@ -190,11 +163,11 @@ def test_thin_legs_stay_separate_and_keep_triangles_across(legs, width, gap):
 def test_a_thin_limb_gets_triangles_across_it_not_slivers():
     """A 6 px leg under a 300 px body: the leg's triangles are near equilateral, not 30 px long needles."""
     mask = creature(400, 2, 6, 40)
-    mesh = td.triangulate(mask, SETTINGS)
+    mesh = triangulate(mask, SETTINGS)
     vertices, triangles = mesh["vertices_px"], mesh["triangles"]
     centres = vertices[triangles].mean(axis=1)
     in_leg = centres[:, 1] > 250
-    angles = td.triangle_min_angles(vertices, triangles[in_leg])
+    angles = triangle_min_angles(vertices, triangles[in_leg])
     assert in_leg.sum() > 20
     assert np.mean(angles >= 20) >= 0.95
 
@@ -202,8 +175,8 @@ def test_a_thin_limb_gets_triangles_across_it_not_slivers():
 def test_specks_are_dropped_and_separate_pieces_kept():
     mask = disc(400, (150, 200), 80) | disc(400, (320, 200), 50)
     mask[20:22, 20:22] = True  # a speck
-    mesh = td.triangulate(mask, SETTINGS)
-    covered = td.rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
+    mesh = triangulate(mask, SETTINGS)
+    covered = rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
     assert not covered[20:22, 20:22].any()
     assert boundary_loops(mesh["triangles"]) == 2
     check_targets(mask & ~np.pad(np.ones((2, 2), bool), ((20, 378), (20, 378))), mesh)
@@ -211,29 +184,29 @@ def test_specks_are_dropped_and_separate_pieces_kept():
 
 def test_an_island_inside_a_hole_is_meshed():
     mask = ring(400, (200, 200), 180, 120) | disc(400, (200, 200), 60)
-    mesh = td.triangulate(mask, SETTINGS)
+    mesh = triangulate(mask, SETTINGS)
     check_targets(mask, mesh)
     assert boundary_loops(mesh["triangles"]) == 3
 
 
 def test_the_vertex_bounds_rescale_the_lengths():
     mask = disc(600, (300, 300), 280)
-    few = td.triangulate(mask, td.MeshSettings(max_vertices=200))
+    few = triangulate(mask, MeshSettings(max_vertices=200))
     assert len(few["vertices_px"]) <= 200 and few["scale"] > 1
-    many = td.triangulate(mask, td.MeshSettings(target_edge_length=0.3, min_edge_length=0.1, min_vertices=300))
+    many = triangulate(mask, MeshSettings(target_edge_length=0.3, min_edge_length=0.1, min_vertices=300))
     assert len(many["vertices_px"]) >= 300 and many["scale"] < 1
 
 
 def test_an_empty_mask_is_an_error():
     with pytest.raises(ValueError, match="empty"):
-        td.triangulate(np.zeros((50, 50), bool), SETTINGS)
+        triangulate(np.zeros((50, 50), bool), SETTINGS)
 
 
 def test_settings_are_checked():
     with pytest.raises(ValueError, match="min_edge_length"):
-        td.MeshSettings(min_edge_length=0.1, target_edge_length=0.05)
+        MeshSettings(min_edge_length=0.1, target_edge_length=0.05)
     with pytest.raises(ValueError, match="min_vertices"):
-        td.MeshSettings(min_vertices=100, max_vertices=50)
+        MeshSettings(min_vertices=100, max_vertices=50)
 
 
 def test_delaunay_flips_give_the_delaunay_triangulation_of_a_convex_polygon():
@@ -242,116 +215,18 @@ def test_delaunay_flips_give_the_delaunay_triangulation_of_a_convex_polygon():
     angles = np.sort(rng.uniform(0, 2 * np.pi, 30))
     points = np.column_stack([100 * np.cos(angles), 60 * np.sin(angles)])
     fan = np.array([[0, i, i + 1] for i in range(1, 29)])
-    flipped = td.delaunay_flips(points, fan)
-    assert len(td._non_delaunay_edges(points, flipped)) == 0
-    assert np.all(td.triangle_areas(points, flipped) > 0)
-    assert np.isclose(td.triangle_areas(points, flipped).sum(), td.triangle_areas(points, fan).sum())
+    flipped = delaunay_flips(points, fan)
+    assert len(non_delaunay_edges(points, flipped)) == 0
+    assert np.all(triangle_areas(points, flipped) > 0)
+    assert np.isclose(triangle_areas(points, flipped).sum(), triangle_areas(points, fan).sum())
 
 
 def test_the_outline_follows_subpixel_positions():
     """A 4x reduced mask still puts the outline of a disc within a pixel of the true circle."""
     mask = disc(2000, (1000, 1000), 700)
-    outline = td.trace_outline(mask, td.MeshSettings(working_size=350))
+    outline = trace_outline(mask, MeshSettings(working_size=350))
     distance = np.hypot(*(outline.rings[0] - 1000).T)
     assert np.abs(distance - 700).max() < 4.0 * 0.25 + 1.0
-
-
-# --------------------------------------------------------------------------- texture coordinates and the file
-
-
-def test_texture_coordinates_map_to_the_sprite():
-    record = {"sprite_box": [100, 50, 300, 250], "sprite_scale": 0.5}
-    size = td.texture_size(record)
-    assert size == (100, 100)
-    points = np.array([[100.0, 50.0], [300.0, 250.0], [200.0, 150.0]])
-    uv = td.texture_coordinates(points, record["sprite_box"], record["sprite_scale"], size)
-    assert np.allclose(uv, [[0, 1], [1, 0], [0.5, 0.5]])
-
-
-def test_the_mesh_file_round_trips(tmp_path):
-    mask = ring(200, (100, 100), 80, 30)
-    mesh = td.triangulate(mask, SETTINGS)
-    uv = td.texture_coordinates(mesh["vertices_px"], [0, 0, 200, 200], 1.0, (200, 200))
-    path = tmp_path / "mesh.obj"
-    mesh_obj.write(path, mesh["vertices_px"], uv, mesh["triangles"], "zoe_s_cat", (200, 200))
-    back = mesh_obj.read(path)
-    assert back["drawing"] == "zoe_s_cat" and back["texture_size"] == (200, 200)
-    assert np.array_equal(back["triangles"], mesh["triangles"])
-    assert np.abs(back["vertices_px"] - mesh["vertices_px"]).max() <= 0.0005 + 1e-9
-    assert np.abs(back["uv"] - uv).max() <= 0.0000005 + 1e-12
-    text = path.read_text()
-    assert text.splitlines()[:4] == [
-        f"# {mesh_obj.FORMAT}", "# drawing zoe_s_cat", "# texture sprite.png 200 200",
-        f"# vertices {len(uv)} triangles {len(mesh['triangles'])}",
-    ]
-    # Writing what was read gives the same bytes.
-    again = tmp_path / "again.obj"
-    mesh_obj.write(again, back["vertices_px"], back["uv"], back["triangles"], back["drawing"], back["texture_size"])
-    assert again.read_bytes() == path.read_bytes()
-
-
-def test_a_broken_mesh_file_is_an_error_naming_it(tmp_path):
-    path = tmp_path / "mesh.obj"
-    path.write_text("v 1 2 0\n")
-    with pytest.raises(ArtifactError, match="mesh.obj.*not a doodlewalk.mesh/1"):
-        mesh_obj.read(path)
-    path.write_text(f"# {mesh_obj.FORMAT}\n# drawing x\n# texture sprite.png 4 4\n# vertices 3 triangles 1\n"
-                    "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 4/4\n")
-    with pytest.raises(ArtifactError, match="does not exist"):
-        mesh_obj.read(path)
-    path.write_text(f"# {mesh_obj.FORMAT}\n# drawing x\n# texture sprite.png 4 4\n# vertices 4 triangles 1\n"
-                    "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n")
-    with pytest.raises(ArtifactError, match="header says 4 vertices"):
-        mesh_obj.read(path)
-
-
-def test_the_stage_writes_a_mesh_and_a_picture_and_is_deterministic(tmp_path):
-    mask = creature(300, 3, 8, 10)
-    mask_png.write(tmp_path / "mask.png", mask)
-    record = {"status": "accepted", "reason": None, "source": "x.png", "sprite_box": [20, 20, 280, 300], "sprite_scale": 0.5}
-    write_json(tmp_path / "character.json", record)
-    sprite = np.zeros((140, 130, 4), np.uint8)
-    sprite[..., 2], sprite[..., 3] = 200, 255
-    cv2.imwrite(str(tmp_path / "sprite.png"), sprite)
-    outputs = []
-    for run in (1, 2):
-        mesh_path, picture = tmp_path / f"mesh{run}.obj", tmp_path / f"mesh{run}.png"
-        td.process(tmp_path / "mask.png", tmp_path / "character.json", tmp_path / "sprite.png", mesh_path, picture,
-                   "legs", SETTINGS)
-        outputs.append((mesh_path.read_bytes(), picture.read_bytes()))
-    assert outputs[0] == outputs[1]
-    mesh = mesh_obj.read(tmp_path / "mesh1.obj")
-    assert mesh["texture_size"] == (130, 140)
-    assert np.all(td.triangle_areas(mesh["vertices_px"], mesh["triangles"]) > 0)
-    assert mesh["uv"].min() >= 0 and mesh["uv"].max() <= 1
-    image = cv2.imread(str(tmp_path / "mesh1.png"))
-    assert image is not None and image.shape[2] == 3
-    # No stray temporary files.
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
-        ["mask.png", "character.json", "sprite.png", "mesh1.obj", "mesh1.png", "mesh2.obj", "mesh2.png"])
-
-
-def test_a_sprite_that_does_not_match_character_json_is_an_error(tmp_path):
-    mask_png.write(tmp_path / "mask.png", disc(100, (50, 50), 30))
-    write_json(tmp_path / "character.json", {"status": "accepted", "reason": None, "source": "x.png", "sprite_box": [10, 10, 90, 90], "sprite_scale": 1})
-    cv2.imwrite(str(tmp_path / "sprite.png"), np.zeros((40, 40, 4), np.uint8))
-    with pytest.raises(ArtifactError, match="sprite.png: the sprite is 40 x 40 pixels.*80 x 80"):
-        td.process(tmp_path / "mask.png", tmp_path / "character.json", tmp_path / "sprite.png",
-                   tmp_path / "mesh.obj", tmp_path / "mesh.png", "x", SETTINGS)
-    assert not (tmp_path / "mesh.obj").exists()
-
-
-def test_the_command_line_refuses_a_refused_drawing(tmp_path):
-    mask_png.write(tmp_path / "mask.png", disc(100, (50, 50), 30))
-    write_json(tmp_path / "character.json", {"status": "refused", "reason": "blank page", "source": "x.png"})
-    code = td.main(["--mask", str(tmp_path / "mask.png"), "--character", str(tmp_path / "character.json"),
-                    "--out-mesh", str(tmp_path / "mesh.obj"), "--out-picture", str(tmp_path / "mesh.png"),
-                    "--drawing", "x"])
-    assert code == 1
-    assert not (tmp_path / "mesh.obj").exists()
-    write_json(tmp_path / "character.json", {"status": "accepted", "reason": None, "source": "x.png", "sprite_box": [0, 0, 100, 100]})
-    with pytest.raises(ArtifactError, match=r"character\.json: .*sprite_scale"):
-        td.read_character(tmp_path / "character.json")
 
 
 # --------------------------------------------------------------------------- the corpus and real drawings
@@ -388,8 +263,8 @@ def regions(mask: np.ndarray, min_area_px: float) -> dict:
 def corpus_mesh(path: Path) -> tuple[np.ndarray, dict, dict]:
     """(mask, mesh, quality) of a corpus silhouette, made once per test session."""
     mask = mask_png.read(path)
-    mesh = td.triangulate(mask, SETTINGS)
-    return mask, mesh, td.mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
+    mesh = triangulate(mask, SETTINGS)
+    return mask, mesh, mesh_quality(mesh["vertices_px"], mesh["triangles"], mask)
 
 
 @pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
@@ -401,7 +276,7 @@ def test_corpus_silhouettes_meet_the_targets(path):
     loops = boundary_loops(mesh["triangles"])
     # Specks and pinholes below mesh.min_area go; every bigger hole of the silhouette stays a hole.
     assert found["big_pieces"] + len(found["big_holes"]) <= loops <= found["pieces"] + found["holes"]
-    covered = td.rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
+    covered = rasterize_mesh(mesh["vertices_px"], mesh["triangles"], mask.shape)
     for row, col in found["big_holes"]:
         assert not covered[row, col], f"hole at ({col}, {row}) was filled"
 
@@ -418,7 +293,7 @@ def test_the_corpus_as_a_whole_is_faithful():
 def test_real_reference_masks_meet_the_targets(shared_drawings):
     for path in sorted((shared_drawings / "masks").glob("*.png")):
         mask = mask_png.read(path)
-        check_targets(mask, td.triangulate(mask, SETTINGS))
+        check_targets(mask, triangulate(mask, SETTINGS))
 
 
 def test_a_photo_resolution_mask_meets_the_targets(shared_drawings, tmp_path):
@@ -429,12 +304,4 @@ def test_a_photo_resolution_mask_meets_the_targets(shared_drawings, tmp_path):
                                      extract_drawing.ExtractionSettings(), with_sprite=False)
     mask = result["mask"]
     assert max(mask.shape) == 4032
-    check_targets(mask, td.triangulate(mask, SETTINGS))
-
-
-def test_the_workflow_knows_the_stage():
-    common = (REPO / "workflow" / "rules" / "common.smk").read_text()
-    assert '"mesh.obj"' in common and '"mesh.png"' in common
-    assert 'include: "workflow/rules/mesh.smk"' in (REPO / "Snakefile").read_text()
-    config = json.loads(json.dumps(__import__("yaml").safe_load((REPO / "config" / "config.yaml").read_text())))
-    td.MeshSettings(**config["mesh"])
+    check_targets(mask, triangulate(mask, SETTINGS))
