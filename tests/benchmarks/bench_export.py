@@ -1,6 +1,7 @@
 """Benchmark of skinning and GLB export: seconds per drawing on real-size inputs.
 
-Usage: .venv/bin/python tests/benchmarks/bench_export.py [--drawings N] [--cells C ...]
+Usage: PYTHONPATH=scripts:tests .venv/bin/python tests/benchmarks/bench_export.py [--drawings N] [--cells C ...]
+(tests/ for its test inputs, ``support.drawn_characters``)
 
 For the first N study drawings (default 10, different shapes) it runs extraction and
 skeletonization (not timed), triangulates the mask on a grid of C cells across the
@@ -10,7 +11,7 @@ two-second loop from it. Then it times, per drawing and mesh size:
 
 * ``read``: parsing skeleton.json and motion.json from disk (mesh.obj's reader belongs
   to the mesh stage and is not included);
-* ``skin``: the walking-distance skin weights (:func:`doodlewalk.skinning.skin_mesh`);
+* ``skin``: the walking-distance skin weights (:func:`doodlewalk.export.skinning.skin_mesh`);
 * ``glb``: the rest of the export, building the glTF document and its bytes, and
   writing them atomically;
 * ``total``: all of it, as one ``export_character`` job does after Python has started.
@@ -29,15 +30,11 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
-sys.path.insert(0, str(REPO / "tests"))
-
-import export_character as ec  # noqa: E402
-from doodlewalk.formats.files import read_json, write_bytes  # noqa: E402
-from doodlewalk.formats import skeleton_json  # noqa: E402
-from doodlewalk.skinning import skin_mesh  # noqa: E402
-from drawn_characters import STUDY_DRAWINGS, mesh_document, motion_document, study_character  # noqa: E402
+from doodlewalk.export import gltf
+from doodlewalk.export.skinning import skin_mesh
+from doodlewalk.formats import glb, skeleton_json
+from doodlewalk.formats.files import read_json
+from support.drawn_characters import STUDY_DRAWINGS, mesh_document, motion_document, study_character
 
 DEFAULT_DRAWINGS = ["02_person_marker", "03_quadruped_marker", "04_bug6_crayon", "05_bird_pencil",
                     "06_worm_crayon", "08_blob_limbs_crayon", "09_bug8_marker", "10_tailed_pencil",
@@ -54,17 +51,17 @@ def time_once(character: dict, folder: Path) -> dict[str, float]:
         skin_seconds.append(time.perf_counter() - begin)
         return result
 
-    ec.skin_mesh = timed_skin
+    gltf.skin_mesh = timed_skin
     try:
         start = time.perf_counter()
         skeleton = skeleton_json.read(folder / "skeleton.json")
         motion = read_json(folder / "motion.json")
         read = time.perf_counter()
-        data = ec.export_character(character["mesh"], skeleton, motion, character["sprite_png"])
-        write_bytes(folder / "out.glb", data)
+        data = gltf.export_character(character["mesh"], skeleton, motion, character["sprite_png"])
+        glb.write(folder / "out.glb", data)
         done = time.perf_counter()
     finally:
-        ec.skin_mesh = skin_mesh
+        gltf.skin_mesh = skin_mesh
     return {"read": read - start, "skin": skin_seconds[0], "glb": done - read - skin_seconds[0],
             "total": done - start}
 

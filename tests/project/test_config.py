@@ -7,9 +7,9 @@ import pytest
 import yaml
 
 import choose_motion
-import export_character
 from doodlewalk.extraction import settings as extract_drawing
-from doodlewalk import creature, questionnaire, skinning
+from doodlewalk import creature, questionnaire
+from doodlewalk.export.settings import ExportSettings, SkinningSettings
 from doodlewalk.mesh.settings import MeshSettings
 from doodlewalk.preview.settings import PreviewSettings
 from doodlewalk.skeleton.settings import SkeletonSettings
@@ -37,8 +37,8 @@ def dataclass_defaults(cls):
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
         ("motion", dataclass_defaults(choose_motion.MotionSettings)),
-        ("skinning", dataclass_defaults(skinning.SkinningSettings)),
-        ("export", dataclass_defaults(export_character.ExportSettings)),
+        ("skinning", dataclass_defaults(SkinningSettings)),
+        ("export", dataclass_defaults(ExportSettings)),
         ("preview", dataclass_defaults(PreviewSettings)),
         ("study", questionnaire.DEFAULT_STUDY),
     ],

@@ -28,6 +28,8 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
+from doodlewalk.export.settings import SkinningSettings
+
 
 # Vertices up to this many median edge lengths beyond a bone's region seed its distances
 # (a segment through a triangle is at most about 0.58 edge lengths from its nearest corner).
@@ -35,34 +37,6 @@ SEED_REACH = 0.6
 
 # Smallest weight kept: a bone moving a vertex by less than 1e-4 of its own motion is dropped.
 MIN_WEIGHT = 1e-4
-
-
-@dataclass(frozen=True)
-class SkinningSettings:
-    """Skinning settings (config section ``skinning``)."""
-
-    # Gaussian sigma of the walking distance, as a fraction of the character's size (the
-    # longer side of the mesh's bounding box).
-    sigma_fraction: float = 0.03
-    # A bone's region: the vertices within this times half the bone's drawn width of its segment.
-    region_width_ratio: float = 1.0
-    # Most bones moving one vertex (glTF's JOINTS_0/WEIGHTS_0 hold four).
-    max_influences: int = 4
-
-
-def settings_from(given: dict | None) -> SkinningSettings:
-    """SkinningSettings from a config section (missing keys take their defaults)."""
-    given = dict(given or {})
-    known = SkinningSettings.__dataclass_fields__
-    unknown = sorted(set(given) - set(known))
-    if unknown:
-        raise ValueError(f"unknown skinning settings: {', '.join(unknown)}")
-    settings = SkinningSettings(**given)
-    if not 1 <= settings.max_influences <= 4:
-        raise ValueError(f"skinning.max_influences must be 1..4, not {settings.max_influences}")
-    if settings.sigma_fraction <= 0 or settings.region_width_ratio <= 0:
-        raise ValueError("skinning.sigma_fraction and skinning.region_width_ratio must be positive")
-    return settings
 
 
 @dataclass

@@ -20,7 +20,8 @@ import cv2
 import numpy as np
 import pytest
 
-import export_character as ec
+from doodlewalk.export.gltf import export_character
+from doodlewalk.export.settings import ExportSettings
 from support.drawn_characters import mesh_document, motion_document, stick_character, study_character
 
 from support import REPO  # noqa: E402
@@ -77,13 +78,13 @@ def characters(tmp_path_factory):
     made = {}
     for name, character, loop in (("stick", stick, (20, 80)), ("quadruped", quadruped, (30, 90))):
         character["motion"] = motion_document(character["skeleton"], seed=5, loop=loop)
-        character["glb"] = ec.export_character(character["mesh"], character["skeleton"], character["motion"],
-                                               character["sprite_png"])
+        character["glb"] = export_character(character["mesh"], character["skeleton"], character["motion"],
+                                            character["sprite_png"])
         character["path"] = folder / f"{name}.glb"
         character["path"].write_bytes(character["glb"])
         made[name] = character
-    blend = ec.export_character(stick["mesh"], stick["skeleton"], stick["motion"], stick["sprite_png"],
-                                settings=ec.ExportSettings(alpha_mode="BLEND", unlit=False))
+    blend = export_character(stick["mesh"], stick["skeleton"], stick["motion"], stick["sprite_png"],
+                             settings=ExportSettings(alpha_mode="BLEND", unlit=False))
     (folder / "stick_blend.glb").write_bytes(blend)
     made["stick_blend"] = dict(stick, glb=blend, path=folder / "stick_blend.glb")
     return made
@@ -201,8 +202,8 @@ def test_a_real_childs_drawing_validates_and_plays(node_modules, served, tmp_pat
         pytest.skip(f"{photo} not found")
     character = study_character("char1_crowned_boy", tmp_path / "boy", photo=photo)
     character["motion"] = motion_document(character["skeleton"], seed=2, loop=(30, 90), genome_scale=0.5)
-    glb = ec.export_character(character["mesh"], character["skeleton"], character["motion"],
-                              character["sprite_png"])
+    glb = export_character(character["mesh"], character["skeleton"], character["motion"],
+                           character["sprite_png"])
     (tmp_path / "boy.glb").write_bytes(glb)
     issues = json.loads(run_node(node_modules, "validate_glb.js", tmp_path / "boy.glb"))["issues"]
     assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"][:5]

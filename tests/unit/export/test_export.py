@@ -1,29 +1,26 @@
-"""The GLB export (scripts/export_character.py), read back with pygltflib."""
+"""The GLB export (doodlewalk.export, scripts/export_character.py), read back by doodlewalk.formats.glb."""
 
 import importlib.util
+import os
+import subprocess
+import sys
 
 import numpy as np
-import pygltflib
 import pytest
 
-import export_character as ec
+from doodlewalk.export.animation import loop_tracks
+from doodlewalk.export.gltf import export_character
+from doodlewalk.export.rest_pose import rest_pose
+from doodlewalk.export.settings import ExportSettings, export_settings_from
+from doodlewalk.formats import glb
 from doodlewalk.formats.files import ArtifactError
+from support import REPO
 from support.drawn_characters import mesh_document, motion_document, read_obj, stick_character, write_obj
-
-COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
-DTYPES = {5126: np.float32, 5121: np.uint8, 5123: np.uint16, 5125: np.uint32}
 
 
 def accessor_array(gltf, index):
-    """An accessor's data as a numpy array (N, k) (tightly packed views, as the export writes)."""
-    accessor = gltf.accessors[index]
-    view = gltf.bufferViews[accessor.bufferView]
-    blob = gltf.binary_blob()
-    dtype = np.dtype(DTYPES[accessor.componentType])
-    k = COMPONENTS[accessor.type]
-    start = view.byteOffset + (accessor.byteOffset or 0)
-    data = np.frombuffer(blob, dtype=dtype, count=accessor.count * k, offset=start)
-    return data.reshape(accessor.count, k)
+    """An accessor's data as a numpy array (N, k), or (N, 4, 4) row-major for MAT4, decoded strictly."""
+    return glb.read_accessor(gltf, index, "test GLB")
 
 
 def z_angle(quaternion):
@@ -62,7 +59,7 @@ def skinned_positions(gltf, globals_by_node):
     joints = accessor_array(gltf, primitive.attributes.JOINTS_0).astype(int)
     weights = accessor_array(gltf, primitive.attributes.WEIGHTS_0).astype(float)
     skin = gltf.skins[0]
-    ibm = accessor_array(gltf, skin.inverseBindMatrices).reshape(-1, 4, 4).transpose(0, 2, 1)
+    ibm = accessor_array(gltf, skin.inverseBindMatrices)
     joint_matrices = np.stack([globals_by_node[node] @ ibm[j] for j, node in enumerate(skin.joints)])
     homogeneous = np.concatenate([positions, np.ones((len(positions), 1))], axis=1)
     moved = np.einsum("vkij,vj->vki", joint_matrices[joints], homogeneous)
@@ -75,9 +72,9 @@ def character():
     mesh = mesh_document(made["mask"], made["sprite_box"], made["sprite_scale"], made["sprite_size"], 6,
                          cover="any", drawing="stick")
     motion = motion_document(made["skeleton"], seed=3, loop=(20, 80))
-    data = ec.export_character(mesh, made["skeleton"], motion, made["sprite_png"])
+    data = export_character(mesh, made["skeleton"], motion, made["sprite_png"])
     return {**made, "mesh": mesh, "motion": motion, "glb": data,
-            "gltf": pygltflib.GLTF2.load_from_bytes(data)}
+            "gltf": glb.from_bytes(data)}
 
 
 def test_the_glb_holds_one_textured_skinned_mesh_and_the_walk(character):
@@ -177,32 +174,32 @@ def test_the_animation_plays_the_motions_loop(character):
 
 
 def test_the_same_inputs_give_the_same_bytes(character):
-    again = ec.export_character(character["mesh"], character["skeleton"], character["motion"],
-                                character["sprite_png"])
+    again = export_character(character["mesh"], character["skeleton"], character["motion"],
+                             character["sprite_png"])
     assert again == character["glb"]
 
 
 def test_bad_inputs_are_refused_naming_the_file(character):
     motion = dict(character["motion"], positions_m=[[p[0]] for p in character["motion"]["positions_m"]])
     with pytest.raises(ArtifactError, match="results/x/motion.json: positions_m"):
-        ec.export_character(character["mesh"], character["skeleton"], motion, character["sprite_png"],
-                            sources={"motion": "results/x/motion.json"})
+        export_character(character["mesh"], character["skeleton"], motion, character["sprite_png"],
+                         sources={"motion": "results/x/motion.json"})
     motion = dict(character["motion"], loop=dict(character["motion"]["loop"], end_frame=10_000))
     with pytest.raises(ArtifactError, match="loop frames"):
-        ec.export_character(character["mesh"], character["skeleton"], motion, character["sprite_png"])
+        export_character(character["mesh"], character["skeleton"], motion, character["sprite_png"])
     mesh = dict(character["mesh"], texture_size=(10, 10))
     with pytest.raises(ArtifactError, match="mesh.obj: texture size"):
-        ec.export_character(mesh, character["skeleton"], character["motion"], character["sprite_png"])
+        export_character(mesh, character["skeleton"], character["motion"], character["sprite_png"])
     with pytest.raises(ArtifactError, match="sprite.png: not a PNG"):
-        ec.export_character(character["mesh"], character["skeleton"], character["motion"], b"GIF89a....")
+        export_character(character["mesh"], character["skeleton"], character["motion"], b"GIF89a....")
     with pytest.raises(ValueError, match="alpha_mode"):
-        ec.export_settings_from({"alpha_mode": "OPAQUE"})
+        export_settings_from({"alpha_mode": "OPAQUE"})
 
 
 def test_blend_mode_and_lit_material_are_options(character):
-    data = ec.export_character(character["mesh"], character["skeleton"], character["motion"],
-                               character["sprite_png"], settings=ec.ExportSettings(alpha_mode="BLEND", unlit=False))
-    gltf = pygltflib.GLTF2.load_from_bytes(data)
+    data = export_character(character["mesh"], character["skeleton"], character["motion"],
+                            character["sprite_png"], settings=ExportSettings(alpha_mode="BLEND", unlit=False))
+    gltf = glb.from_bytes(data)
     assert gltf.materials[0].alphaMode == "BLEND" and not gltf.materials[0].extensions
     assert not gltf.extensionsUsed
 
@@ -235,16 +232,19 @@ def test_the_command_line_writes_the_glb_from_files(tmp_path, character):
     (tmp_path / "skeleton.json").write_text(json.dumps(character["skeleton"]))
     motion_json.write(tmp_path / "motion.json", character["motion"])
     (tmp_path / "sprite.png").write_bytes(character["sprite_png"])
-    ec.main([str(tmp_path / name) for name in ("mesh.obj", "skeleton.json", "motion.json", "sprite.png",
-                                               "stick.glb")])
-    gltf = pygltflib.GLTF2.load_from_bytes((tmp_path / "stick.glb").read_bytes())
+    done = subprocess.run([sys.executable, str(REPO / "scripts" / "export_character.py"),
+                           *[str(tmp_path / name) for name in ("mesh.obj", "skeleton.json", "motion.json",
+                                                               "sprite.png", "stick.glb")]],
+                          capture_output=True, text=True, env=dict(os.environ, PYTHONPATH=str(REPO / "scripts")))
+    assert done.returncode == 0, done.stderr
+    gltf = glb.from_bytes((tmp_path / "stick.glb").read_bytes())
     assert gltf.animations[0].name == "walk"
     assert len(accessor_array(gltf, gltf.meshes[0].primitives[0].attributes.POSITION)) == len(mesh["vertices_px"])
 
 
 def test_a_bone_turning_past_half_a_turn_is_unwrapped_not_sent_the_long_way(character):
     skeleton, motion = character["skeleton"], character["motion"]
-    rest = ec.rest_pose(skeleton, np.asarray(motion["origin_px"]), skeleton["pixels_per_metre"])
+    rest = rest_pose(skeleton, np.asarray(motion["origin_px"]), skeleton["pixels_per_metre"])
     angles = np.array(motion["angles_rad"])
     start, end = motion["loop"]["start_frame"], motion["loop"]["end_frame"]
     own_steps = np.diff(np.unwrap(angles[start:end, skeleton["root_bone"]]))
@@ -252,7 +252,7 @@ def test_a_bone_turning_past_half_a_turn_is_unwrapped_not_sent_the_long_way(char
     spin = 0.4 * frames  # the root rolls 0.4 rad per frame, given wrapped to [-pi, pi) as a recorder might
     angles = np.angle(np.exp(1j * (angles + spin[:, None])))
     spun = dict(motion, angles_rad=angles.tolist())
-    _, _, local = ec.loop_tracks(spun, rest)
+    _, _, local = loop_tracks(spun, rest)
     root = skeleton["root_bone"]
     steps = np.diff(local[:-1, root])
     assert np.allclose(steps, own_steps + 0.4, atol=1e-9)  # on by 0.4 rad a key, never back by 2 pi - 0.4
@@ -262,8 +262,8 @@ def test_a_bone_turning_past_half_a_turn_is_unwrapped_not_sent_the_long_way(char
 
 def test_clockwise_triangles_are_turned_to_face_the_viewer(character):
     mesh = dict(character["mesh"], triangles=character["mesh"]["triangles"][:, [0, 2, 1]])
-    data = ec.export_character(mesh, character["skeleton"], character["motion"], character["sprite_png"])
-    gltf = pygltflib.GLTF2.load_from_bytes(data)
+    data = export_character(mesh, character["skeleton"], character["motion"], character["sprite_png"])
+    gltf = glb.from_bytes(data)
     primitive = gltf.meshes[0].primitives[0]
     triangles = accessor_array(gltf, primitive.indices).reshape(-1, 3)
     assert np.array_equal(triangles, character["mesh"]["triangles"][:, [0, 2, 1]])

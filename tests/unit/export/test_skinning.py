@@ -1,4 +1,4 @@
-"""Skin weights by walking distance over the mesh (scripts/doodlewalk/skinning.py)."""
+"""Skin weights by walking distance over the mesh (doodlewalk.export.skinning)."""
 
 import cv2
 import numpy as np
@@ -7,15 +7,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from doodlewalk import creature
-from doodlewalk.skinning import (
-    SkinningSettings,
-    gaussian_weights,
-    mesh_edges,
-    point_segment_distances,
-    settings_from,
-    skin_mesh,
-    walking_distances,
-)
+from doodlewalk.export.settings import SkinningSettings, skinning_settings_from
+from doodlewalk.export.skinning import (gaussian_weights, mesh_edges, point_segment_distances, skin_mesh,
+                                        walking_distances)
 from support.drawn_characters import grid_mesh
 
 
@@ -122,11 +116,11 @@ def test_a_thin_bone_with_no_vertex_in_its_region_still_gets_its_nearest_vertice
 
 
 def test_settings_are_checked():
-    assert settings_from(None) == SkinningSettings()
+    assert skinning_settings_from(None) == SkinningSettings()
     with pytest.raises(ValueError, match="unknown skinning settings: sigma"):
-        settings_from({"sigma": 1.0})
+        skinning_settings_from({"sigma": 1.0})
     with pytest.raises(ValueError, match="max_influences"):
-        settings_from({"max_influences": 5})
+        skinning_settings_from({"max_influences": 5})
 
 
 def test_mesh_edges_are_unique_and_undirected():
