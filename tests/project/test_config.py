@@ -7,10 +7,10 @@ import pytest
 import yaml
 
 import choose_motion
-import export_character
 from doodlewalk.extraction import settings as extract_drawing
-import triangulate_drawing
-from doodlewalk import creature, skinning
+from doodlewalk import creature
+from doodlewalk.export.settings import ExportSettings, SkinningSettings
+from doodlewalk.mesh.settings import MeshSettings
 from doodlewalk.preview.settings import PreviewSettings
 from doodlewalk.skeleton.settings import SkeletonSettings
 from doodlewalk.study import questionnaire
@@ -34,12 +34,12 @@ def dataclass_defaults(cls):
     [
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
         ("skeleton", dataclass_defaults(SkeletonSettings)),
-        ("mesh", dataclass_defaults(triangulate_drawing.MeshSettings)),
+        ("mesh", dataclass_defaults(MeshSettings)),
         ("physics", creature.DEFAULT_PHYSICS),
         ("evolution", creature.DEFAULT_EVOLUTION),
         ("motion", dataclass_defaults(choose_motion.MotionSettings)),
-        ("skinning", dataclass_defaults(skinning.SkinningSettings)),
-        ("export", dataclass_defaults(export_character.ExportSettings)),
+        ("skinning", dataclass_defaults(SkinningSettings)),
+        ("export", dataclass_defaults(ExportSettings)),
         ("preview", dataclass_defaults(PreviewSettings)),
         ("study", questionnaire.DEFAULT_STUDY),
     ],

@@ -664,7 +664,7 @@ properties:
   skinning:
     type: object
     additionalProperties: false
-    description: Skin weights of the mesh's vertices (scripts/doodlewalk/skinning.py), from the walking distance over the mesh's edges to each bone's drawn region.
+    description: Skin weights of the mesh's vertices (scripts/doodlewalk/export/skinning.py), from the walking distance over the mesh's edges to each bone's drawn region.
     default: {}
     properties:
       sigma_fraction:
