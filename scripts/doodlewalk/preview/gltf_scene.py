@@ -2,7 +2,7 @@
 
 The GLB is read as standard glTF 2.0 (positions, texture coordinates, joints and weights, inverse
 bind matrices, the node hierarchy, the animation's samplers and the embedded texture) with
-pygltflib, its accessors decoded here by :func:`read_accessor`, into a
+pygltflib, its accessors decoded by :func:`doodlewalk.formats.glb.read_accessor`, into a
 :class:`~doodlewalk.preview.scene.SkinnedCharacter`.
 """
 
@@ -12,74 +12,17 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from doodlewalk.formats import glb
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.preview.animation import Channel, loop_of
 from doodlewalk.preview.scene import SkinnedCharacter
-
-
-COMPONENT_TYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-TYPE_SIZES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
-
-
-def _buffer_bytes(gltf, index: int, folder: Path, source: Path) -> bytes:
-    """The bytes of buffer ``index``: the GLB's binary chunk, a data URI or a file beside it."""
-    buffer = gltf.buffers[index]
-    if buffer.uri is None:
-        blob = gltf.binary_blob()
-        if blob is None:
-            raise ArtifactError(f"{source}: buffer {index} has no URI and the file has no binary chunk")
-        return blob
-    if buffer.uri.startswith("data:"):
-        return base64.b64decode(buffer.uri.split(",", 1)[1])
-    return (folder / buffer.uri).read_bytes()
-
-
-def read_accessor(gltf, index: int, buffers: dict, source: Path) -> np.ndarray:
-    """Accessor ``index`` as a float64 array (count, components), or (count, 4, 4) for MAT4.
-
-    Normalized integers are mapped to [0, 1] (unsigned) or [-1, 1] (signed) as glTF specifies;
-    other integers are returned as their values.
-    """
-    accessor = gltf.accessors[index]
-    if accessor.sparse is not None:
-        raise ArtifactError(f"{source}: accessor {index} is sparse, which the preview does not read")
-    if accessor.type not in TYPE_SIZES or accessor.componentType not in COMPONENT_TYPES:
-        raise ArtifactError(f"{source}: accessor {index} has type {accessor.type}/{accessor.componentType}")
-    dtype = np.dtype(COMPONENT_TYPES[accessor.componentType]).newbyteorder("<")
-    components = TYPE_SIZES[accessor.type]
-    if accessor.bufferView is None:
-        values = np.zeros((accessor.count, components), dtype)
-    else:
-        view = gltf.bufferViews[accessor.bufferView]
-        if view.buffer not in buffers:
-            buffers[view.buffer] = _buffer_bytes(gltf, view.buffer, source.parent, source)
-        data = buffers[view.buffer]
-        element = components * dtype.itemsize
-        stride = view.byteStride or element
-        start = (view.byteOffset or 0) + (accessor.byteOffset or 0)
-        end = start + stride * (accessor.count - 1) + element
-        if accessor.count and end > (view.byteOffset or 0) + view.byteLength or end > len(data):
-            raise ArtifactError(f"{source}: accessor {index} reaches beyond its buffer view")
-        values = np.ndarray((accessor.count, components), dtype, buffer=data, offset=start,
-                            strides=(stride, dtype.itemsize)).copy()
-    result = values.astype(np.float64)
-    if accessor.normalized and dtype.kind in "iu":
-        limit = float(np.iinfo(dtype).max)
-        result = np.maximum(result / limit, -1.0)
-    if accessor.type == "MAT4":
-        result = result.reshape(-1, 4, 4).transpose(0, 2, 1)  # glTF matrices are column-major
-    return result
 
 
 def _decode_image(gltf, index: int, buffers: dict, source: Path) -> np.ndarray:
     """Image ``index`` as (H, W, 4) uint8 RGBA."""
     image = gltf.images[index]
     if image.bufferView is not None:
-        view = gltf.bufferViews[image.bufferView]
-        if view.buffer not in buffers:
-            buffers[view.buffer] = _buffer_bytes(gltf, view.buffer, source.parent, source)
-        start = view.byteOffset or 0
-        encoded = buffers[view.buffer][start:start + view.byteLength]
+        encoded = glb.view_bytes(gltf, image.bufferView, source, buffers)
     elif image.uri and image.uri.startswith("data:"):
         encoded = base64.b64decode(image.uri.split(",", 1)[1])
     elif image.uri:
@@ -127,19 +70,12 @@ def read_character(path: str | Path) -> SkinnedCharacter:
     ``asset.extras`` or the scene's extras (when absent, the period is the last key's time plus
     one key interval and the loop distance is extrapolated from the root's translation keys).
     """
-    import pygltflib
-
     source = Path(path)
-    try:
-        gltf = pygltflib.GLTF2.load(str(source))
-    except Exception as error:  # pygltflib raises many kinds on a broken file
-        raise ArtifactError(f"{source}: not a readable glTF file ({error})") from error
-    if gltf is None:
-        raise ArtifactError(f"{source}: not a readable glTF file")
+    gltf = glb.read(source)
     buffers: dict = {}
 
     def accessor(index):
-        return read_accessor(gltf, index, buffers, source)
+        return glb.read_accessor(gltf, index, source, buffers, dtype=np.float64)
 
     skinned = [n for n in gltf.nodes if n.mesh is not None and n.skin is not None]
     if not skinned:

@@ -12,7 +12,6 @@ Frames follow the artifact contracts (CONTRACTS.md): the pixel frame of the phot
 
 from __future__ import annotations
 
-import struct
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -20,7 +19,7 @@ import numpy as np
 from PIL import Image, ImageOps
 
 from doodlewalk import creature
-from doodlewalk.formats import character_json, mask_png, mesh_obj, skeleton_json
+from doodlewalk.formats import character_json, glb, mask_png, mesh_obj, skeleton_json
 from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
 from doodlewalk.study.examples import film_strip, read_gif_frames
 from doodlewalk.study.plotting import pyplot
@@ -40,54 +39,6 @@ def bone_colours(n: int) -> np.ndarray:
 # --------------------------------------------------------------------------------------
 
 
-# A private reader of the GLB, kept in this one function until doodlewalk.formats.glb (the single
-# reader of the contract's GLB) replaces it.
-def read_glb_skin(path: str | Path) -> dict[str, Any]:
-    """The skinned mesh of a GLB (contract: one mesh, one skin, joints named ``bone_<id>``).
-
-    Returns ``positions_m`` (V, 2) world frame at the rest pose, ``triangles`` (T, 3),
-    ``bones`` (V, 4) bone ids and ``weights`` (V, 4) (rows sum to 1; unused slots weight 0).
-    """
-    import pygltflib
-
-    components = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-    widths = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
-
-    def accessor_rows(gltf, blob: bytes, index: int) -> np.ndarray:
-        """The data of glTF accessor ``index`` as an (count, width) array; normalized integers become 0..1 floats."""
-        accessor = gltf.accessors[index]
-        view = gltf.bufferViews[accessor.bufferView]
-        dtype = np.dtype(components[accessor.componentType])
-        width = widths[accessor.type]
-        start = (view.byteOffset or 0) + (accessor.byteOffset or 0)
-        stride = view.byteStride or dtype.itemsize * width
-        rows = np.ndarray((accessor.count, width), dtype=dtype, buffer=blob, offset=start,
-                          strides=(stride, dtype.itemsize)).copy()
-        if accessor.normalized and dtype.kind in "iu":
-            return rows.astype(float) / np.iinfo(dtype).max
-        return rows
-
-    try:
-        gltf = pygltflib.GLTF2().load(str(path))
-        blob = gltf.binary_blob()
-        primitive = gltf.meshes[0].primitives[0]
-        attributes = primitive.attributes
-        positions = accessor_rows(gltf, blob, attributes.POSITION)[:, :2].astype(float)
-        joints = accessor_rows(gltf, blob, attributes.JOINTS_0).astype(int)
-        weights = accessor_rows(gltf, blob, attributes.WEIGHTS_0).astype(float)
-        triangles = accessor_rows(gltf, blob, primitive.indices).reshape(-1, 3).astype(int)
-        names = [gltf.nodes[node].name or "" for node in gltf.skins[0].joints]
-    except (OSError, ValueError, IndexError, TypeError, AttributeError, KeyError, struct.error) as error:
-        raise ArtifactError(f"{path}: not a skinned glTF binary as the contract describes ({error})") from error
-    try:
-        bone_ids = np.array([int(name.split("_", 1)[1]) for name in names])
-    except (IndexError, ValueError) as error:
-        raise ArtifactError(f"{path}: skin joints must be named bone_<id>, got {names}") from error
-    sums = weights.sum(axis=1, keepdims=True)
-    if np.any(sums <= 0):
-        raise ArtifactError(f"{path}: a vertex has no skinning weight")
-    return {"positions_m": positions, "triangles": triangles, "bones": bone_ids[joints],
-            "weights": weights / sums}
 
 
 # --------------------------------------------------------------------------------------
@@ -121,7 +72,7 @@ def pipeline_png(drawing: str, photo: np.ndarray, mask: np.ndarray, sprite: np.n
 
     ``photo`` is the upright photo downscaled by ``photo_scale`` (shown pixels per photo pixel);
     ``mask`` is full resolution (pixel frame); ``sprite`` RGBA covers ``sprite_box`` at
-    ``sprite_scale``; ``mesh`` has ``vertices_px`` and ``triangles``; ``skin`` is :func:`read_glb_skin`'s.
+    ``sprite_scale``; ``mesh`` has ``vertices_px`` and ``triangles``; ``skin`` is :func:`doodlewalk.formats.glb.read_skin`'s.
     """
     plt = pyplot()
     from matplotlib.collections import LineCollection, PolyCollection
@@ -241,7 +192,7 @@ def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | 
     if record.get("status") != "accepted":
         raise ArtifactError(f"{paths['record']}: the drawing was not accepted, it has no pipeline to show")
     skeleton = skeleton_json.read(paths["skeleton"])
-    skin = read_glb_skin(paths["glb"])
+    skin = glb.read_skin(paths["glb"])
     if skin["bones"].size and skin["bones"].max() >= len(skeleton["bones"]):
         raise ArtifactError(f"{paths['glb']}: skins bone {int(skin['bones'].max())}, but {paths['skeleton']} has "
                             f"{len(skeleton['bones'])} bones (the GLB was built from another skeleton)")

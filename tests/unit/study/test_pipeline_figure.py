@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from doodlewalk.formats import mask_png, skeleton_json
+from doodlewalk.formats import glb, mask_png, skeleton_json
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.study import examples, pipeline_figure
 from support import study_artifacts
@@ -14,7 +14,7 @@ from support.study_artifacts import is_png
 
 def test_the_glb_skin_is_read_as_written(tmp_path):
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
-    skin = pipeline_figure.read_glb_skin(paths["glb"])
+    skin = glb.read_skin(paths["glb"])
     skeleton = skeleton_json.read(paths["skeleton"])
     bones, weights = study_artifacts.nearest_bone_weights(
         np.array([[float(v) for v in line.split()[1:3]] for line in paths["mesh"].read_text().splitlines()
@@ -43,7 +43,7 @@ def test_the_pipeline_figure_from_small_artifacts(tmp_path):
     figure = pipeline_figure.pipeline_png(
         "quadruped", photo, mask_png.read(paths["mask"]), pipeline_figure.read_sprite(paths["sprite"]),
         [0, 0, photo.shape[1], photo.shape[0]], 1.0, skeleton, creature.plan_creature(skeleton),
-        read_obj_privately(paths["mesh"]), pipeline_figure.read_glb_skin(paths["glb"]),
+        read_obj_privately(paths["mesh"]), glb.read_skin(paths["glb"]),
         examples.read_gif_frames(paths["preview"], 4), scale)
     assert is_png(figure)
 
