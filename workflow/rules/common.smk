@@ -176,11 +176,6 @@ TIMED_RULES = [
 ]
 
 
-def rule_defined(name):
-    """Whether a rule of this name is in the workflow (stages land one by one)."""
-    return name in {rule.name for rule in workflow.rules}
-
-
 def response_exports(wildcards=None):
     """The questionnaire exports: every *.csv directly in the study.responses folder, by name."""
     folder = Path(STUDY["responses"])
@@ -202,12 +197,10 @@ def study_genomes(wildcards):
 
 
 def stage_benchmarks(wildcards):
-    """Per timed rule that exists, its benchmark file for every accepted drawing (and seed)."""
+    """Per timed rule, its benchmark file for every accepted drawing (and seed)."""
     drawings = accepted_drawings(wildcards)
     files = {}
     for name in TIMED_RULES:
-        if not rule_defined(name):
-            continue
         benchmark = workflow.get_rule(name).benchmark
         if benchmark is None:
             logger.warning(f"{name} has no benchmark directive, so the timing table leaves it out")
@@ -265,8 +258,7 @@ def study_targets(wildcards):
             "results/study/likert.png",
             "results/study/emotions.png",
         ]
-        if rule_defined("render_preview"):
-            targets.append("results/study/satisfaction_examples.png")
+        targets.append("results/study/satisfaction_examples.png")
     else:
         logger.warning(
             f"no questionnaire exports (*.csv) in {STUDY['responses']}: no questionnaire figures"
@@ -275,12 +267,7 @@ def study_targets(wildcards):
 
 
 def study_drawing_targets(wildcards):
-    """The study's figures that need an accepted drawing; those needing a stage not yet in the workflow are left out."""
+    """The study's figures that need an accepted drawing: the fitness curves and the pipeline figure."""
     if not accepted_drawings(wildcards):
         return []
-    targets = ["results/study/fitness_curves.png"]
-    if all(
-        rule_defined(name) for name in ["triangulate_drawing", "export_character", "render_preview"]
-    ):
-        targets.append("results/study/pipeline.png")
-    return targets
+    return ["results/study/fitness_curves.png", "results/study/pipeline.png"]
