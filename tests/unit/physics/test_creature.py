@@ -1,14 +1,20 @@
-"""Tests of doodlewalk.creature: geometry, controller, batched simulation, fitness and early ends."""
+"""Tests of doodlewalk.physics: geometry, controller, batched simulation, fitness and early ends."""
 
 import json
 import math
 
+import Box2D
 import numpy as np
 import pytest
 
-from doodlewalk import creature
 from doodlewalk.formats.files import validate
 from doodlewalk.formats import skeleton_json
+from doodlewalk.physics.body import build_world, plan_creature
+from doodlewalk.physics.controller import network_layout, unpack_genomes
+from doodlewalk.physics.replay import replay
+from doodlewalk.physics.settings import DEFAULT_PHYSICS, full_settings, settings_json, stored_settings
+from doodlewalk.physics.simulation import CAUSES, COMPLETED, Evaluation, evaluate, rhythm_of, simulate
+from support.example_creatures import example_skeleton, skeleton_from_points
 
 KINDS = ("stick", "quadruped", "twelve", "blob")
 NO_RULES = {"evolution": {"max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9,
@@ -20,14 +26,14 @@ PAPER = {"physics": {"motor_control": "speed", "motor_max_speed_rad_s": 2.0, "tr
 
 
 def skeleton(kind):
-    doc = creature.example_skeleton(kind)
+    doc = example_skeleton(kind)
     validate(doc, "skeleton", "test")
     skeleton_json.check_tree(doc, "test")
     return doc
 
 
 def genomes(plan, n, seed=0, scale=1.0, settings=None):
-    layout = creature.network_layout(plan, (settings or {}).get("evolution"))
+    layout = network_layout(plan, (settings or {}).get("evolution"))
     return np.random.default_rng(seed).normal(0.0, scale, (n, layout.n_weights))
 
 
@@ -40,10 +46,10 @@ def test_examples_are_valid_skeletons(kind):
 @pytest.mark.parametrize("kind", KINDS)
 def test_plan_stands_on_the_ground_at_scale(kind):
     doc = skeleton(kind)
-    plan = creature.plan_creature(doc)
-    built = creature.build_world(plan)
+    plan = plan_creature(doc)
+    built = build_world(plan)
     lowest = min((body.transform * v)[1] for body in built.bodies for v in body.fixtures[0].shape.vertices)
-    assert lowest == pytest.approx(creature.Box2D.b2_polygonRadius, abs=1e-6)
+    assert lowest == pytest.approx(Box2D.b2_polygonRadius, abs=1e-6)
     ppm = doc["pixels_per_metre"]
     for bone, length in zip(doc["bones"], plan.lengths):
         assert length == pytest.approx(max(bone["length"] / ppm, 0.02), rel=1e-6)
@@ -53,14 +59,14 @@ def test_plan_stands_on_the_ground_at_scale(kind):
 
 
 def test_y_is_flipped_head_above_feet():
-    plan = creature.plan_creature(skeleton("stick"))
+    plan = plan_creature(skeleton("stick"))
     head, shin = plan.centres[1], plan.centres[3]  # bone 1: neck to head top; bone 3: a shin
     assert head[1] > shin[1] + 0.5
 
 
 def test_pixel_frame_round_trip():
     doc = skeleton("quadruped")
-    plan = creature.plan_creature(doc)
+    plan = plan_creature(doc)
     joint = doc["joints"][doc["bones"][2]["joints"][0]]
     anchor_px = (plan.origin_px[0] + plan.anchors[1, 0] * plan.pixels_per_metre,
                  plan.origin_px[1] - plan.anchors[1, 1] * plan.pixels_per_metre)
@@ -69,28 +75,28 @@ def test_pixel_frame_round_trip():
 
 def test_unknown_setting_is_named():
     with pytest.raises(KeyError, match="wobble"):
-        creature.full_settings({"physics": {"wobble": 1}})
+        full_settings({"physics": {"wobble": 1}})
 
 
 def test_network_shapes_and_range():
-    plan = creature.plan_creature(skeleton("twelve"))
-    layout = creature.network_layout(plan, {"clock_hz": 0.0})
+    plan = plan_creature(skeleton("twelve"))
+    layout = network_layout(plan, {"clock_hz": 0.0})
     assert (layout.n_inputs, layout.n_hidden, layout.n_outputs) == (11 + 5, 11, 11)
-    assert creature.network_layout(plan, {"clock_hz": 1.0}).n_inputs == 18
-    w1, w2 = creature.unpack_genomes(genomes(plan, 4, settings={"evolution": {"clock_hz": 0.0}}), layout)
+    assert network_layout(plan, {"clock_hz": 1.0}).n_inputs == 18
+    w1, w2 = unpack_genomes(genomes(plan, 4, settings={"evolution": {"clock_hz": 0.0}}), layout)
     x = np.hstack([np.random.default_rng(1).normal(size=(4, layout.n_inputs)), np.ones((4, 1))])
     out = np.tanh(np.matmul(x[:, None], w1)[:, 0])
     assert out.shape == (4, 11)
     with pytest.raises(ValueError):
-        creature.unpack_genomes(np.zeros((1, 3)), layout)
+        unpack_genomes(np.zeros((1, 3)), layout)
 
 
 def test_body_without_driving_comes_to_rest():
     """Zero weights with the paper's speed control: every motor holds its joint still, the body settles."""
-    plan = creature.plan_creature(skeleton("quadruped"), PAPER["physics"])
-    still = np.zeros((1, creature.network_layout(plan, PAPER["evolution"]).n_weights))
-    evaluation, rec = creature.simulate(plan, still, PAPER, 3.0, record_every=6)
-    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+    plan = plan_creature(skeleton("quadruped"), PAPER["physics"])
+    still = np.zeros((1, network_layout(plan, PAPER["evolution"]).n_weights))
+    evaluation, rec = simulate(plan, still, PAPER, 3.0, record_every=6)
+    assert CAUSES[evaluation.cause[0]] == "completed"
     last = rec["positions"][-3:, 0]
     assert np.abs(np.diff(last, axis=0)).max() < 1e-4  # metres per 0.1 s: at rest
     assert np.all(rec["positions"][-1, 0, :, 1] > 0)
@@ -99,8 +105,8 @@ def test_body_without_driving_comes_to_rest():
 
 def test_limp_body_stays_above_ground_and_bounded():
     """Without motor torque the limbs are frictionless pendulums: they swing but nothing explodes."""
-    plan = creature.plan_creature(skeleton("stick"))
-    evaluation, rec = creature.simulate(plan, genomes(plan, 1), NO_RULES, 4.0, record_every=6, motors=False)
+    plan = plan_creature(skeleton("stick"))
+    evaluation, rec = simulate(plan, genomes(plan, 1), NO_RULES, 4.0, record_every=6, motors=False)
     assert np.all(np.isfinite(rec["positions"]))
     assert rec["positions"][..., 1].min() > -0.02
     assert np.abs(evaluation.distance[0]) < 0.5
@@ -108,23 +114,23 @@ def test_limp_body_stays_above_ground_and_bounded():
 
 @pytest.mark.parametrize("kind", ("stick", "twelve"))
 def test_alone_or_in_a_batch_gives_the_same_fitness(kind):
-    plan = creature.plan_creature(skeleton(kind))
+    plan = plan_creature(skeleton(kind))
     batch = genomes(plan, 6, seed=3, scale=0.5)
-    together = creature.evaluate(plan, batch, None, 2.0)
-    reversed_ = creature.evaluate(plan, batch[::-1], None, 2.0)
+    together = evaluate(plan, batch, None, 2.0)
+    reversed_ = evaluate(plan, batch[::-1], None, 2.0)
     for i in range(len(batch)):
-        alone = creature.evaluate(plan, batch[i:i + 1], None, 2.0)
+        alone = evaluate(plan, batch[i:i + 1], None, 2.0)
         assert alone.fitness[0] == together.fitness[i] == reversed_.fitness[len(batch) - 1 - i]
         assert alone.cause[0] == together.cause[i]
 
 
 def rule_of(plan, settings, seconds=2.0, n=4, scale=1.0):
-    evaluation = creature.evaluate(plan, genomes(plan, n, scale=scale), settings, seconds)
-    return [creature.CAUSES[c] for c in evaluation.cause], evaluation
+    evaluation = evaluate(plan, genomes(plan, n, scale=scale), settings, seconds)
+    return [CAUSES[c] for c in evaluation.cause], evaluation
 
 
 def test_flip_ends_the_run_with_time_scaled_score():
-    plan = creature.plan_creature(skeleton("stick"))
+    plan = plan_creature(skeleton("stick"))
     settings = {"evolution": {**NO_RULES["evolution"], "flip_limit_rad": 0.05}}
     causes, evaluation = rule_of(plan, settings)
     assert "flip" in causes
@@ -135,7 +141,7 @@ def test_flip_ends_the_run_with_time_scaled_score():
 
 
 def test_jitter_ends_the_run():
-    plan = creature.plan_creature(skeleton("twelve"))
+    plan = plan_creature(skeleton("twelve"))
     settings = {"evolution": {**NO_RULES["evolution"], "max_direction_changes_per_s": 1.0}}
     causes, evaluation = rule_of(plan, settings, scale=2.0)
     assert "jitter" in causes
@@ -144,16 +150,16 @@ def test_jitter_ends_the_run():
 
 
 def test_a_joint_resting_at_its_limit_is_not_jitter():
-    plan = creature.plan_creature(skeleton("quadruped"), PAPER["physics"])
-    layout = creature.network_layout(plan, PAPER["evolution"])
-    w1, w2 = creature.unpack_genomes(np.zeros((1, layout.n_weights)), layout)
+    plan = plan_creature(skeleton("quadruped"), PAPER["physics"])
+    layout = network_layout(plan, PAPER["evolution"])
+    w1, w2 = unpack_genomes(np.zeros((1, layout.n_weights)), layout)
     w1[0, -1, :] = 5.0  # hidden bias saturates: every joint pushes one way all the time
     w2[0, :-1, :] = np.eye(layout.n_hidden)
     genome = np.concatenate([w1.ravel(), w2.ravel()])[None]
     settings = {"physics": PAPER["physics"],
                 "evolution": {**PAPER["evolution"], **NO_RULES["evolution"], "max_direction_changes_per_s": 3.0}}
-    evaluation = creature.evaluate(plan, genome, settings, 3.0)
-    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+    evaluation = evaluate(plan, genome, settings, 3.0)
+    assert CAUSES[evaluation.cause[0]] == "completed"
 
 
 @pytest.mark.parametrize("key, value, expected", [
@@ -161,7 +167,7 @@ def test_a_joint_resting_at_its_limit_is_not_jitter():
     ("max_rise_heights", -1.0, "height"),
 ])
 def test_implausible_motion_fails(key, value, expected):
-    plan = creature.plan_creature(skeleton("quadruped"))
+    plan = plan_creature(skeleton("quadruped"))
     settings = {"evolution": {**NO_RULES["evolution"], key: value, "failure_score": -1.0}}
     causes, evaluation = rule_of(plan, settings, scale=1.0)
     assert expected in causes
@@ -169,7 +175,7 @@ def test_implausible_motion_fails(key, value, expected):
 
 
 def test_speed_of_a_limb_checked_periodically():
-    plan = creature.plan_creature(skeleton("twelve"))
+    plan = plan_creature(skeleton("twelve"))
     # The root may go fast, parts may spin: only the every-check_every read of all parts fires.
     settings = {"evolution": {**NO_RULES["evolution"], "max_speed_m_s": 0.3, "check_every": 1}}
     causes, _ = rule_of(plan, settings, scale=2.0)
@@ -177,7 +183,7 @@ def test_speed_of_a_limb_checked_periodically():
 
 
 def test_fitness_is_distance_times_pose_factor():
-    plan = creature.plan_creature(skeleton("quadruped"))
+    plan = plan_creature(skeleton("quadruped"))
     causes, evaluation = rule_of(plan, NO_RULES, n=3)
     assert causes == ["completed"] * 3
     assert np.allclose(evaluation.fitness, np.abs(evaluation.distance) * evaluation.pose_factor)
@@ -185,23 +191,23 @@ def test_fitness_is_distance_times_pose_factor():
 
 
 def test_blob_moves_without_crashing():
-    plan = creature.plan_creature(skeleton("blob"))
-    assert plan.is_blob and creature.network_layout(plan).n_outputs == 1
-    evaluation = creature.evaluate(plan, genomes(plan, 8, scale=2.0), None, 2.0)
+    plan = plan_creature(skeleton("blob"))
+    assert plan.is_blob and network_layout(plan).n_outputs == 1
+    evaluation = evaluate(plan, genomes(plan, 8, scale=2.0), None, 2.0)
     assert np.all(np.isfinite(evaluation.fitness))
     assert np.abs(evaluation.distance).max() > 0.05
 
 
 def test_replay_matches_evaluation_and_gives_frames():
     doc = skeleton("stick")
-    plan = creature.plan_creature(doc)
+    plan = plan_creature(doc)
     genome = genomes(plan, 1, seed=5, scale=0.3)[0]
-    evaluation = creature.evaluate(plan, genome[None], None, 2.0)
-    frames = creature.replay(doc, genome, None, 2.0, fps=30)
+    evaluation = evaluate(plan, genome[None], None, 2.0)
+    frames = replay(doc, genome, None, 2.0, fps=30)
     n_frames = int(evaluation.steps[0]) // 2 + 1  # 60 steps/s, 30 frames/s: the replay stops at the run's end
     assert frames["positions"].shape == (n_frames, 8, 2) and frames["angles"].shape == (n_frames, 8)
     assert frames["fitness"] == evaluation.fitness[0]
-    assert frames["cause"] == creature.CAUSES[evaluation.cause[0]]
+    assert frames["cause"] == CAUSES[evaluation.cause[0]]
     assert np.allclose(frames["positions"][0], plan.centres)
     # Frame 0 in pixels is the drawing: each bone's midpoint between its two joints.
     bone = doc["bones"][3]
@@ -209,21 +215,19 @@ def test_replay_matches_evaluation_and_gives_frames():
     assert frames["positions_px"][0, 3] == pytest.approx(((a["x"] + b["x"]) / 2, (a["y"] + b["y"]) / 2))
     assert math.isclose(frames["angles_px"][0, 3], math.atan2(b["y"] - a["y"], b["x"] - a["x"]), abs_tol=1e-6)
     with pytest.raises(ValueError):
-        creature.replay(doc, genome, None, 1.0, fps=7)
+        replay(doc, genome, None, 1.0, fps=7)
 
 
 def test_clock_input_option():
-    plan = creature.plan_creature(skeleton("quadruped"))
+    plan = plan_creature(skeleton("quadruped"))
     settings = {"evolution": {"clock_hz": 1.5}}
-    evaluation = creature.evaluate(plan, genomes(plan, 2, settings=settings), settings, 1.0)
+    evaluation = evaluate(plan, genomes(plan, 2, settings=settings), settings, 1.0)
     assert np.all(np.isfinite(evaluation.fitness))
 
 
 @pytest.mark.parametrize("length_px, width_px", [(40.0, 40.0), (30.0, 60.0), (60.0, 59.0), (100.0, 20.0)])
 def test_parts_as_wide_as_long_build_valid_polygons(length_px, width_px):
     """Regression: a bone about as wide as long made an octagon with coinciding vertices."""
-    from doodlewalk.creature import build_world, plan_creature, skeleton_from_points
-
     skeleton = skeleton_from_points("fat", [(100.0, 100.0), (100.0 + length_px, 100.0), (100.0 + length_px, 180.0)],
                                     [(0, 1), (1, 2)], root_edge=0, widths=width_px)
     plan = plan_creature(skeleton)
@@ -235,17 +239,17 @@ def test_parts_as_wide_as_long_build_valid_polygons(length_px, width_px):
 @pytest.mark.parametrize("kind", ("stick", "blob"))
 def test_pooled_individuals_score_as_in_lock_step(kind):
     """Starting genomes whenever a place in the batch frees up changes no result."""
-    plan = creature.plan_creature(skeleton(kind))
+    plan = plan_creature(skeleton(kind))
     settings = {"evolution": {"clock_hz": 1.0, "control_every": 2, "check_every": 4, "max_speed_m_s": 0.8}}
     batch = genomes(plan, 12, seed=2, scale=0.5, settings=settings)
-    together = creature.evaluate(plan, batch, settings, 2.0)
+    together = evaluate(plan, batch, settings, 2.0)
     order = iter([7, 3, 11, 0, 1, 2, 4, 5, 6, 8, 9, 10])
-    pooled, _ = creature.simulate(plan, batch, settings, 2.0, take=lambda: next(order, None), pool_size=4)
-    for field in creature.Evaluation.FIELDS:
+    pooled, _ = simulate(plan, batch, settings, 2.0, take=lambda: next(order, None), pool_size=4)
+    for field in Evaluation.FIELDS:
         assert np.array_equal(getattr(pooled, field), getattr(together, field)), field
     assert len(set(together.steps.tolist())) > 1  # runs of different lengths were pooled
     first = iter([5, 1])
-    partial, _ = creature.simulate(plan, batch, settings, 2.0, take=lambda: next(first, None), pool_size=1)
+    partial, _ = simulate(plan, batch, settings, 2.0, take=lambda: next(first, None), pool_size=1)
     assert np.array_equal(np.flatnonzero(partial.steps >= 0), [1, 5])
     assert partial.fitness[5] == together.fitness[5]
 
@@ -257,26 +261,26 @@ def tiny_tip_skeleton():
               (640, 470), (715, 500), (738, 502), (774, 505)]  # mm
     edges = [(0, 1), (1, 2), (2, 3), (1, 4), (4, 5), (0, 6), (6, 7), (7, 8), (8, 9)]
     widths = [260, 80, 60, 80, 60, 70, 50, 22, 20]
-    return creature.skeleton_from_points("tiny_tip", points, edges, 0, widths, 1.0, height_px=1000.0)
+    return skeleton_from_points("tiny_tip", points, edges, 0, widths, 1.0, height_px=1000.0)
 
 
 def test_tiny_tip_holds_still_with_motors_holding():
-    plan = creature.plan_creature(tiny_tip_skeleton())
+    plan = plan_creature(tiny_tip_skeleton())
     assert plan.lengths[-1] == pytest.approx(0.036, abs=1e-3) and plan.widths[-1] == pytest.approx(0.02)
     assert plan.masses[-1] < plan.masses[plan.root] / 40
-    zero = np.zeros((1, creature.network_layout(plan).n_weights))
-    evaluation, rec = creature.simulate(plan, zero, {"evolution": {"seconds": 5.0}}, stop_on_early_end=False,
+    zero = np.zeros((1, network_layout(plan).n_weights))
+    evaluation, rec = simulate(plan, zero, {"evolution": {"seconds": 5.0}}, stop_on_early_end=False,
                                         record_every=1)
-    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+    assert CAUSES[evaluation.cause[0]] == "completed"
     # Motors holding still: no part turns fast (without the inertia floor the finger reaches 20 rad/s).
     omega = np.abs(np.diff(rec["angles"][:, 0], axis=0)) * 60
     assert omega.max() < 5.0
 
 
 def test_tiny_tip_random_genomes_do_not_end_as_exploits():
-    plan = creature.plan_creature(tiny_tip_skeleton())
-    evaluation = creature.evaluate(plan, genomes(plan, 20), {"evolution": {"seconds": 5.0}})
-    causes = [creature.CAUSES[c] for c in evaluation.cause]
+    plan = plan_creature(tiny_tip_skeleton())
+    evaluation = evaluate(plan, genomes(plan, 20), {"evolution": {"seconds": 5.0}})
+    causes = [CAUSES[c] for c in evaluation.cause]
     assert causes.count("speed") <= 2
     # Without the inertia floor, the solver's chatter ends most of them as jitter.
     assert causes.count("jitter") <= 5
@@ -285,8 +289,8 @@ def test_tiny_tip_random_genomes_do_not_end_as_exploits():
 def test_speed_rule_is_the_speed_of_a_part_point():
     # A part turning at omega moves its ends at omega * length / 2: with max_speed below that, a
     # limb swinging at the motors' full speed ends the run by speed, though its centre is slow.
-    plan = creature.plan_creature(skeleton("quadruped"))
-    fastest_tip = float(creature.DEFAULT_PHYSICS["motor_max_speed_rad_s"]) * float(plan.lengths.max()) / 2
+    plan = plan_creature(skeleton("quadruped"))
+    fastest_tip = float(DEFAULT_PHYSICS["motor_max_speed_rad_s"]) * float(plan.lengths.max()) / 2
     settings = {"evolution": {**NO_RULES["evolution"], "max_speed_m_s": 0.5 * fastest_tip}}
     causes, _ = rule_of(plan, settings, scale=3.0)
     assert "speed" in causes
@@ -296,9 +300,9 @@ def test_speed_rule_is_the_speed_of_a_part_point():
 
 
 def test_inertia_floor_keeps_masses_and_bounds_inertia_ratio():
-    plan = creature.plan_creature(tiny_tip_skeleton())
-    free = creature.build_world(plan, {"min_inertia_fraction": 0.0})
-    floored = creature.build_world(plan)
+    plan = plan_creature(tiny_tip_skeleton())
+    free = build_world(plan, {"min_inertia_fraction": 0.0})
+    floored = build_world(plan)
     assert [b.mass for b in floored.bodies] == pytest.approx([b.mass for b in free.bodies])
     inertias = np.array([b.inertia for b in floored.bodies])
     assert inertias.min() >= 0.1 * inertias.max() * (1 - 1e-6)  # Box2D stores float32
@@ -309,25 +313,25 @@ def test_replay_stops_where_the_evolution_stopped_scoring():
     """Regression: the replay kept simulating after an early end, so a loop could be cut from
     frames the evolution never scored (after the body flipped)."""
     doc = skeleton("stick")
-    plan = creature.plan_creature(doc)
+    plan = plan_creature(doc)
     candidates = genomes(plan, 12, seed=3, scale=2.0)
-    evaluation = creature.evaluate(plan, candidates, None, 3.0)
-    early = np.flatnonzero(evaluation.cause != creature.COMPLETED)
+    evaluation = evaluate(plan, candidates, None, 3.0)
+    early = np.flatnonzero(evaluation.cause != COMPLETED)
     assert len(early), "strong random controllers should end some runs early"
     i = int(early[0])
-    frames = creature.replay(doc, candidates[i], None, 3.0, fps=30)
-    assert frames["cause"] == creature.CAUSES[evaluation.cause[i]]
+    frames = replay(doc, candidates[i], None, 3.0, fps=30)
+    assert frames["cause"] == CAUSES[evaluation.cause[i]]
     assert frames["time"][-1] <= frames["end_time"] + 1e-9
     assert frames["end_time"] - frames["time"][-1] < 2.0 / 60 + 1e-9
     assert len(frames["time"]) == len(frames["positions"]) == len(frames["angles"]) < 91
     # Without the rules the same genome plays the whole 3 s.
-    whole = creature.replay(doc, candidates[i], NO_RULES, 3.0, fps=30)
+    whole = replay(doc, candidates[i], NO_RULES, 3.0, fps=30)
     assert len(whole["time"]) == 91
     assert np.allclose(whole["positions"][:len(frames["time"])], frames["positions"])
 
 
 def test_roles_of_the_example_creatures():
-    plan = creature.plan_creature(skeleton("stick"))
+    plan = plan_creature(skeleton("stick"))
     # The trunk (hips to chest), the head and the arms (their bones' centres in the top 40 %) are
     # carried; the legs support.
     assert plan.carried.tolist() == [True, True, False, False, False, False, True, True]
@@ -335,40 +339,40 @@ def test_roles_of_the_example_creatures():
     stored = skeleton("stick")
     for bone in stored["bones"]:
         bone["role"] = "carried" if bone["id"] == 2 else "support"
-    assert creature.plan_creature(stored).carried.tolist() == [False, False, True] + [False] * 5
+    assert plan_creature(stored).carried.tolist() == [False, False, True] + [False] * 5
 
 
 def test_a_carried_part_touching_the_ground_ends_the_run():
     # Joints free to fold and no motor torque: the stick figure collapses onto its chest or head.
     floppy = {"joint_range_rad": 3.0, "trunk_joint_range_rad": 3.0}
-    plan = creature.plan_creature(skeleton("stick"), floppy)
+    plan = plan_creature(skeleton("stick"), floppy)
     passive = {"physics": floppy,
                "evolution": {**NO_RULES["evolution"], "touch_height_fraction": 0.02, "touch_every": 1}}
-    evaluation, _ = creature.simulate(plan, genomes(plan, 1), passive, 4.0, motors=False)
-    assert creature.CAUSES[evaluation.cause[0]] == "touch"
+    evaluation, _ = simulate(plan, genomes(plan, 1), passive, 4.0, motors=False)
+    assert CAUSES[evaluation.cause[0]] == "touch"
     assert 0 < evaluation.end_time[0] < 4.0
     off = {"physics": floppy, "evolution": {**passive["evolution"], "touch_height_fraction": 0.0}}
-    evaluation, _ = creature.simulate(plan, genomes(plan, 1), off, 4.0, motors=False)
-    assert creature.CAUSES[evaluation.cause[0]] == "completed"
+    evaluation, _ = simulate(plan, genomes(plan, 1), off, 4.0, motors=False)
+    assert CAUSES[evaluation.cause[0]] == "completed"
 
 
 def test_parts_that_touch_the_ground_as_drawn_are_exempt_from_the_touch_rule():
     # A snake lying along the ground: one chain, every part low; the rule must not end it at once.
     points = [(40 * i, 100 + (5 if i % 2 else 0)) for i in range(6)]
-    doc = creature.skeleton_from_points("snake", points, [(i, i + 1) for i in range(5)], 2, 20.0, height_px=40.0)
+    doc = skeleton_from_points("snake", points, [(i, i + 1) for i in range(5)], 2, 20.0, height_px=40.0)
     for bone in doc["bones"]:
         bone["role"] = "carried"
-    plan = creature.plan_creature(doc)
+    plan = plan_creature(doc)
     settings = {"evolution": {**NO_RULES["evolution"], "touch_height_fraction": 0.02, "touch_every": 1}}
-    evaluation, _ = creature.simulate(plan, genomes(plan, 2), settings, 1.0)
-    assert (evaluation.cause == creature.COMPLETED).all()
+    evaluation, _ = simulate(plan, genomes(plan, 2), settings, 1.0)
+    assert (evaluation.cause == COMPLETED).all()
 
 
 def test_trunk_joints_get_their_own_range():
-    doc = creature.example_skeleton("twelve")
-    plan = creature.plan_creature(doc)
+    doc = example_skeleton("twelve")
+    plan = plan_creature(doc)
     assert plan.trunk.any()
-    built = creature.build_world(plan, {"trunk_joint_range_rad": 0.1, "joint_range_rad": 0.6})
+    built = build_world(plan, {"trunk_joint_range_rad": 0.1, "joint_range_rad": 0.6})
     for joint, child in zip(built.joints, plan.joint_child):
         span = 0.1 if plan.trunk[child] else 0.6
         assert joint.upperLimit == pytest.approx(span) and joint.lowerLimit == pytest.approx(-span)
@@ -376,25 +380,25 @@ def test_trunk_joints_get_their_own_range():
 
 def test_a_body_sinking_below_its_stature_ends_the_run_as_a_crouch():
     floppy = {"joint_range_rad": 3.0, "trunk_joint_range_rad": 3.0}
-    plan = creature.plan_creature(skeleton("stick"), floppy)
+    plan = plan_creature(skeleton("stick"), floppy)
     rules = {"physics": floppy, "evolution": {**NO_RULES["evolution"], "min_stature_fraction": 0.7, "touch_every": 1}}
-    evaluation, rec = creature.simulate(plan, genomes(plan, 1), rules, 4.0, motors=False, record_every=1)
-    assert creature.CAUSES[evaluation.cause[0]] == "crouch"
+    evaluation, rec = simulate(plan, genomes(plan, 1), rules, 4.0, motors=False, record_every=1)
+    assert CAUSES[evaluation.cause[0]] == "crouch"
     # It ended at the first step where the head's top (the highest part) was under 70 % of its height.
     end = int(evaluation.steps[0])
     head_top = rec["positions"][:, 0, 1, 1] + plan.lengths[1] / 2 * np.abs(np.sin(rec["angles"][:, 0, 1]))
     assert 0 < end < 240 and head_top[end] < 0.7 * head_top[0] + plan.widths[1] / 2
-    standing = creature.plan_creature(skeleton("stick"))
-    evaluation, _ = creature.simulate(standing, genomes(standing, 1), {"evolution": rules["evolution"]}, 2.0,
+    standing = plan_creature(skeleton("stick"))
+    evaluation, _ = simulate(standing, genomes(standing, 1), {"evolution": rules["evolution"]}, 2.0,
                                       motors=False)
-    assert creature.CAUSES[evaluation.cause[0]] == "completed", "standing as drawn is not a crouch"
+    assert CAUSES[evaluation.cause[0]] == "completed", "standing as drawn is not a crouch"
 
 
 def test_a_body_that_is_one_chain_supports_on_its_whole_length():
     # A snake drawn with its head raised: no junction, so no part of it is carried.
     points = [(0, 100), (40, 100), (80, 100), (110, 70), (120, 30)]
-    doc = creature.skeleton_from_points("snake", points, [(i, i + 1) for i in range(4)], 1, 20.0)
-    assert creature.plan_creature(doc).carried.tolist() == [False] * 4
+    doc = skeleton_from_points("snake", points, [(i, i + 1) for i in range(4)], 1, 20.0)
+    assert plan_creature(doc).carried.tolist() == [False] * 4
     from doodlewalk.skeleton import body_parts
     parts = body_parts.body_parts(doc)
     assert parts.one_chain and parts.carried.any(), "the gait measures' rule still sees the raised head"
@@ -411,35 +415,35 @@ def test_rhythm_is_one_for_a_pose_that_repeats_with_the_clock_and_zero_at_rest_o
         here, past = signal[period:], signal[:-period]
         return np.concatenate([[len(here)], ((here - past) ** 2).sum(0), here.sum(0), (here ** 2).sum(0)])
 
-    rhythm = creature.rhythm_of(np.stack([totals(periodic), totals(noise), totals(np.zeros((steps, n_f))),
+    rhythm = rhythm_of(np.stack([totals(periodic), totals(noise), totals(np.zeros((steps, n_f))),
                                           np.zeros(1 + 3 * n_f)]), n_f)
     assert rhythm[0] == pytest.approx(1.0) and rhythm[1] < 0.1 and rhythm[2] == 0.0 and rhythm[3] == 0.0
 
 
 def test_the_rhythm_factor_scales_the_fitness_and_does_not_depend_on_the_batch():
-    plan = creature.plan_creature(skeleton("quadruped"))
+    plan = plan_creature(skeleton("quadruped"))
     clock = {"evolution": {"clock_hz": 1.0}}
     rhythmic = {"evolution": {"clock_hz": 1.0, "rhythm_floor": 0.2}}
     candidates = genomes(plan, 6, seed=2, settings=clock)
-    plain, scaled = creature.evaluate(plan, candidates, clock, 4.0), creature.evaluate(plan, candidates, rhythmic, 4.0)
+    plain, scaled = evaluate(plan, candidates, clock, 4.0), evaluate(plan, candidates, rhythmic, 4.0)
     ratio = scaled.fitness / np.where(plain.fitness > 0, plain.fitness, np.nan)
     assert np.all((ratio[np.isfinite(ratio)] >= 0.2 - 1e-12) & (ratio[np.isfinite(ratio)] <= 1.0 + 1e-12))
-    alone = creature.evaluate(plan, candidates[4:5], rhythmic, 4.0)
+    alone = evaluate(plan, candidates[4:5], rhythmic, 4.0)
     assert alone.fitness[0] == scaled.fitness[4]
 
 
 def test_angle_control_turns_each_joint_towards_its_target():
-    plan = creature.plan_creature(skeleton("quadruped"))
+    plan = plan_creature(skeleton("quadruped"))
     settings = {"physics": {"motor_control": "angle", "angle_gain_per_s": 10.0, "motor_max_speed_rad_s": 2.0},
                 "evolution": {**NO_RULES["evolution"]}}
-    layout = creature.network_layout(plan)
+    layout = network_layout(plan)
     # Weights that make every output tanh(2) (a bias only): each joint's target is 0.96 of its span.
     genome = np.zeros(layout.n_weights)
     n1 = (layout.n_inputs + 1) * layout.n_hidden
     w2 = genome[n1:].reshape(layout.n_hidden + 1, layout.n_outputs)
     w2[-1] = 2.0
     log = []
-    evaluation, rec = creature.simulate(plan, genome[None], settings, 3.0, record_every=60, command_log=log)
+    evaluation, rec = simulate(plan, genome[None], settings, 3.0, record_every=60, command_log=log)
     angles = rec["angles"][-1, 0]
     joint = angles[plan.joint_child] - angles[plan.joint_parent] - (plan.angles[plan.joint_child]
                                                                   - plan.angles[plan.joint_parent])
@@ -452,11 +456,11 @@ def test_a_genome_stored_before_a_setting_existed_replays_as_it_was_evolved():
     # Regression: genomes written before motor_control, the trunk span and the posture rules
     # existed were replayed with today's defaults (target angles, a clock of rules they never met).
     old = {"physics": {"joint_range_rad": 0.4, "motor_max_speed_rad_s": 2.0}, "evolution": {"clock_hz": 0.0}}
-    settings = creature.stored_settings(json.dumps(old))
+    settings = stored_settings(json.dumps(old))
     assert settings["physics"]["motor_control"] == "speed"
     assert settings["physics"]["trunk_joint_range_rad"] == 0.4
     assert settings["evolution"]["touch_height_fraction"] == 0.0
     assert settings["evolution"]["min_stature_fraction"] == 0.0 and settings["evolution"]["rhythm_floor"] == 1.0
     # A genome that stores them keeps its own values.
-    new = creature.full_settings(None)
-    assert creature.stored_settings(creature.settings_json(new)) == new
+    new = full_settings(None)
+    assert stored_settings(settings_json(new)) == new
