@@ -1,0 +1,95 @@
+"""Evaluating populations of genomes on several processes that share the work."""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+from typing import Any, Mapping
+
+import numpy as np
+
+from doodlewalk.physics.body import Plan
+from doodlewalk.physics.settings import full_settings
+from doodlewalk.physics.simulation import Evaluation, evaluate, simulate
+
+_WORKER: dict[str, Any] = {}
+POOL_FRACTION = 1.0
+"""Default batch size of each process, as a fraction of its share of the population (speed only)."""
+
+
+def _worker_init(plan: Plan, settings: dict, counter) -> None:
+    _WORKER["plan"], _WORKER["settings"], _WORKER["counter"] = plan, settings, counter
+
+
+def _worker_evaluate(task: tuple[np.ndarray, int]) -> tuple[np.ndarray, Evaluation]:
+    """Simulate genomes taken from the generation's shared counter, at most ``pool_size`` at a time."""
+    genomes, pool_size = task
+    counter, n = _WORKER["counter"], len(genomes)
+    taken: list[int] = []
+
+    def take() -> int | None:
+        with counter.get_lock():
+            i = counter.value
+            if i >= n:
+                return None
+            counter.value = i + 1
+        taken.append(i)
+        return i
+
+    evaluation, _ = simulate(_WORKER["plan"], genomes, _WORKER["settings"], take=take, pool_size=pool_size)
+    rows = np.array(taken, dtype=int)
+    return rows, Evaluation(*(getattr(evaluation, f)[rows] for f in Evaluation.FIELDS))
+
+
+class PopulationEvaluator:
+    """Evaluate populations of genomes on ``processes`` processes that share the work.
+
+    With one process the population is stepped in lock-step. With more, each process takes
+    genomes from a shared counter (whichever asks first gets the next one) and steps at most
+    ``pool_fraction`` x population / processes of them at a time in lock-step, starting the
+    next genome not yet taken whenever one of its runs ends. A fraction below 1 leaves genomes
+    in the shared queue to balance generations in which many runs end early, at the price of
+    smaller batches (the per-step Python cost is per batch): on the 12-bone paper benchmark
+    with the GA, 0.6 took 22.8 s, 0.8 21.1 s and 1.0 17.2 s, hence the default
+    (:data:`POOL_FRACTION`). Since every individual has its own world and its own step count,
+    which process simulates it, when, and beside whom, changes no fitness. Use as a context
+    manager (closes the pool).
+    """
+
+    def __init__(self, plan: Plan, settings: Mapping[str, Any], processes: int = 1,
+                 pool_fraction: float | None = None) -> None:
+        self.plan, self.settings = plan, full_settings(settings)
+        self.processes = max(int(processes), 1)
+        self.pool_fraction = POOL_FRACTION if pool_fraction is None else float(pool_fraction)
+        self._pool = None
+        if self.processes > 1:
+            context = multiprocessing.get_context("fork")
+            self._counter = context.Value("l", 0)
+            self._pool = context.Pool(self.processes, initializer=_worker_init,
+                                      initargs=(self.plan, self.settings, self._counter))
+
+    def __call__(self, genomes: np.ndarray) -> Evaluation:
+        genomes = np.asarray(genomes, dtype=float)
+        if self._pool is None or len(genomes) < 2:
+            return evaluate(self.plan, genomes, self.settings)
+        self._counter.value = 0
+        pool_size = max(int(math.ceil(self.pool_fraction * len(genomes) / self.processes)), 1)
+        parts = self._pool.map(_worker_evaluate, [(genomes, pool_size)] * self.processes, chunksize=1)
+        rows = np.concatenate([r for r, _ in parts])
+        merged = Evaluation.concatenate([e for _, e in parts])
+        order = np.argsort(rows)
+        if not np.array_equal(rows[order], np.arange(len(genomes))):
+            raise RuntimeError("the processes did not simulate every genome exactly once")
+        return Evaluation(*(getattr(merged, f)[order] for f in Evaluation.FIELDS))
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.close()
+            self._pool.join()
+            self._pool = None
+
+    def __enter__(self) -> "PopulationEvaluator":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
