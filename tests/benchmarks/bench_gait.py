@@ -1,10 +1,10 @@
 """Gait of a run's chosen motions: does each drawn character stand upright, and does it walk?
 
-Usage: .venv/bin/python tests/benchmarks/bench_gait.py RESULTS_DIR [NAME ...] [--strips OUT_DIR]
+Usage: PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_gait.py RESULTS_DIR [NAME ...] [--strips OUT_DIR]
        [--out table.md] [--pace P] [--periodicity Q] [--fold F]
 
 For every drawing NAME (default: every RESULTS_DIR/*/motion.json, sorted) it reads
-RESULTS_DIR/NAME/motion.json and skeleton.json, computes :func:`doodlewalk.gait.gait_measures`
+RESULTS_DIR/NAME/motion.json and skeleton.json, computes :func:`doodlewalk.motion.gait.gait_measures`
 and prints one line in the layout of the project's reference gait definitions (pace in body
 lengths per second, tilt in degrees, stature, crawl, fold in radians, the chosen seed's
 periodicity, how its run ended, the loop's frames, UPRIGHT, WALKS), then the drawing's group:
@@ -30,12 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-
-from doodlewalk import gait  # noqa: E402
-from doodlewalk.formats.files import figure_png, read_json, write_bytes  # noqa: E402
-from doodlewalk.skeleton.body_parts import body_parts, part_extents  # noqa: E402
+from doodlewalk.formats.files import figure_png, read_json, write_bytes
+from doodlewalk.motion import gait
+from doodlewalk.skeleton.body_parts import body_parts, part_extents
 
 STRIP_FRAMES = 6
 SUPPORT_COLOUR, CARRIED_COLOUR, TRUNK_COLOUR = "#3182ce", "#ed8936", "#48bb78"
@@ -50,7 +47,7 @@ def share(count: int, total: int) -> str:
 def capsule_outline(length: float, half_width: float, points: int = 16) -> np.ndarray:
     """The outline (k, 2) of a part along local x, in metres: a capsule of total ``length`` and
     half-width ``half_width``, or the ellipse of those axes when it is about as wide as long (as
-    :func:`doodlewalk.body_parts.part_extents` and the creature build it)."""
+    :func:`doodlewalk.skeleton.body_parts.part_extents` and the creature build it)."""
     half = length / 2 - half_width
     if half < 0.1 * half_width:
         t = np.linspace(0, 2 * np.pi, 2 * points, endpoint=False)

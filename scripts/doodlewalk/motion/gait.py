@@ -4,7 +4,7 @@ Computed from ``motion.json`` (its frames, loop and seeds) and ``skeleton.json``
 the loop's frames (``loop.start_frame`` .. ``loop.end_frame - 1``, what the GLB and the preview
 play). Every length is measured on the parts' physical shapes (capsules of the bone's length and
 width, floored at ``MIN_PART_M`` as the creature floors them; see
-:func:`doodlewalk.body_parts.part_extents`), in metres, y up, ground at y = 0:
+:func:`doodlewalk.skeleton.body_parts.part_extents`), in metres, y up, ground at y = 0:
 
 ``pace``
     The loop's root advance ``|loop.distance_m|`` in body lengths per second. The body length is
@@ -17,7 +17,7 @@ width, floored at ``MIN_PART_M`` as the creature floors them; see
     drawn height.
 ``crawl``
     The share of loop frames in which a carried part (the trunk, or a limb drawn ending in the
-    top 40 % of the height: :func:`doodlewalk.body_parts.body_parts`) reaches within
+    top 40 % of the height: :func:`doodlewalk.skeleton.body_parts.body_parts`) reaches within
     ``TOUCH_FRACTION`` of the drawn height of the ground: the creature crawls, sits or lies.
 ``fold``
     The mean over the loop and over the trunk's joints (a trunk bone and its parent) of their
@@ -131,9 +131,9 @@ def _chain_end(skeleton: Mapping[str, Any], chain: tuple[int, ...]) -> int:
 
 
 def limb_count(skeleton: Mapping[str, Any]) -> int:
-    """The number of support limbs (:func:`doodlewalk.body_parts.body_parts`) whose chain ends at
-    a junction (a joint of degree >= 3): legs, hanging arms, a bug's side legs. A skeleton with no
-    junction (one chain: a worm, a snake, a blob) has none."""
+    """The number of support limbs (:func:`doodlewalk.skeleton.body_parts.body_parts`) whose chain
+    ends at a junction (a joint of degree >= 3): legs, hanging arms, a bug's side legs. A skeleton
+    with no junction (one chain: a worm, a snake, a blob) has none."""
     parts = body_parts(skeleton, MIN_PART_M)
     degree = {j["id"]: int(j["degree"]) for j in skeleton["joints"]}
     return sum(1 for chain in parts.limbs

@@ -1,8 +1,9 @@
-"""doodlewalk.gait: the gait measures on hand-made motions whose answers are known, their
+"""doodlewalk.motion.gait: the gait measures on hand-made motions whose answers are known, their
 agreement with the reference definitions (../shared/reference/gait_measures.py), and the gait
 benchmark's outputs."""
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -10,11 +11,13 @@ import sys
 import numpy as np
 import pytest
 
-from doodlewalk import creature, gait
+from doodlewalk.motion import gait
+from doodlewalk.physics.body import plan_creature
 from doodlewalk.formats import motion_json
 from doodlewalk.skeleton.body_parts import body_parts, limb_chains, part_extents
 
 from support import REPO  # noqa: E402
+from support.example_creatures import example_skeleton, skeleton_from_points
 GAIT_REFERENCE = REPO.parent / "shared" / "reference" / "gait_measures.py"
 BENCH = REPO / "tests" / "benchmarks" / "bench_gait.py"
 FPS = 10.0
@@ -39,31 +42,31 @@ def skeleton(kind):
     from one junction) or ``bug`` (a trunk of two bones between three junctions, six legs, a
     head and a tail)."""
     if kind == "worm":
-        return creature.skeleton_from_points("worm", [(0, 100), (100, 100), (200, 100)],
-                                             [(0, 1), (1, 2)], 0, 10, height_px=100.0)
+        return skeleton_from_points("worm", [(0, 100), (100, 100), (200, 100)],
+                                    [(0, 1), (1, 2)], 0, 10, height_px=100.0)
     if kind == "snake":
-        return creature.skeleton_from_points("snake", [(100, 200), (110, 130), (95, 60), (105, 0)],
-                                             [(0, 1), (1, 2), (2, 3)], 1, 14)
+        return skeleton_from_points("snake", [(100, 200), (110, 130), (95, 60), (105, 0)],
+                                    [(0, 1), (1, 2), (2, 3)], 1, 14)
     if kind == "ball":
-        return creature.skeleton_from_points("ball", [(50, 100), (130, 100)], [(0, 1)], 0, 80,
-                                             height_px=80.0)
+        return skeleton_from_points("ball", [(50, 100), (130, 100)], [(0, 1)], 0, 80,
+                                    height_px=80.0)
     if kind == "plus":
         points = [(100, 100), (100, 20), (20, 100), (180, 100), (100, 180)]
         edges = [(0, 1), (0, 2), (0, 3), (0, 4)]
-        return creature.skeleton_from_points("plus", points, edges, 0, 16)
+        return skeleton_from_points("plus", points, edges, 0, 16)
     if kind == "bug":
         points = [(40, 80), (100, 80), (160, 80), (10, 60), (185, 50),
                   (30, 130), (50, 130), (90, 130), (110, 130), (150, 130), (170, 130)]
         edges = [(0, 1), (1, 2), (0, 3), (2, 4), (0, 5), (0, 6), (1, 7), (1, 8), (2, 9), (2, 10)]
         widths = [24, 24, 8, 16, 8, 8, 8, 8, 8, 8]
-        return creature.skeleton_from_points("bug", points, edges, 0, widths)
-    return creature.example_skeleton(kind)
+        return skeleton_from_points("bug", points, edges, 0, widths)
+    return example_skeleton(kind)
 
 
 def drawn_frames(skel, n_frames=31):
     """``n_frames`` copies of the pose as drawn, on the ground: positions (F, B, 2) in metres,
     angles (F, B) in radians."""
-    plan = creature.plan_creature(skel)
+    plan = plan_creature(skel)
     return (np.repeat(plan.centres[None], n_frames, axis=0).astype(float),
             np.repeat(plan.angles[None], n_frames, axis=0).astype(float))
 
@@ -305,7 +308,7 @@ def test_the_roles_of_the_skeleton_as_drawn_are_those_of_the_motions_frame_0():
 def test_the_hand_made_motions_are_valid_motion_documents_starting_as_drawn():
     for name, (motion, skel) in cases().items():
         motion_json.validate(motion, name)
-        plan = creature.plan_creature(skel)
+        plan = plan_creature(skel)
         assert np.array_equal(np.asarray(motion["positions_m"][0]), plan.centres), name
         assert np.array_equal(np.asarray(motion["angles_rad"][0]), plan.angles), name
 
@@ -430,7 +433,8 @@ def test_the_benchmark_prints_groups_and_draws_strips(results, tmp_path):
     names = ["stick-wobble", "worm-slide", "stick-lying"]
     run = subprocess.run([sys.executable, str(BENCH), str(results), *names, "missing",
                           "--strips", str(tmp_path / "strips"), "--out", str(tmp_path / "gait.md")],
-                         capture_output=True, text=True, timeout=300)
+                         capture_output=True, text=True, timeout=300,
+                         env={**os.environ, "PYTHONPATH": str(REPO / "scripts")})
     assert run.returncode == 0, run.stderr
     out = run.stdout.splitlines()
     assert out[0].startswith("stick-wobble") and out[0].endswith(gait.LIMBED)
