@@ -3,9 +3,9 @@
 The workflow's evolve_controller and choose_motion stages, run in one process on a chosen set of
 skeletons with settings overrides, so that rules can be compared on a subset before a full run:
 
-    python tests/benchmarks/bench_gait_evolve.py OUT results/*/skeleton.json --seeds 1 2 \\
+    PYTHONPATH=scripts python tests/benchmarks/bench_gait_evolve.py OUT results/*/skeleton.json --seeds 1 2 \\
         --set evolution.generations=20 --set physics.trunk_joint_range_rad=0.1
-    python tests/benchmarks/bench_gait.py OUT
+    PYTHONPATH=scripts python tests/benchmarks/bench_gait.py OUT
 
 Settings start from ``--config`` (default config/config.yaml: the paper's) and ``--set``
 overrides them (``SECTION.KEY=VALUE``, the value read as YAML). Writes OUT/{drawing}/skeleton.json,
@@ -24,12 +24,12 @@ from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
+from doodlewalk.evolution.evolve import evolve
+from doodlewalk.formats import genome_npz, skeleton_json
+from doodlewalk.motion.choose import choose_file
+from doodlewalk.motion.settings import MotionSettings
 
-import choose_motion as cm  # noqa: E402
-import evolve_controller as ec  # noqa: E402
-from doodlewalk.formats import genome_npz, skeleton_json  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def settings_from(config_path: Path, overrides: list[str]) -> dict[str, dict]:
@@ -56,7 +56,7 @@ def main(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     sections = settings_from(args.config, args.set)
     settings = {"physics": sections["physics"], "evolution": sections["evolution"]}
-    motion_settings = cm.MotionSettings(**sections["motion"])
+    motion_settings = MotionSettings(**sections["motion"])
     out = Path(args.out)
     print(f"settings: {settings}", flush=True)
     total_seconds, total_steps, evolutions = 0.0, 0, 0
@@ -69,7 +69,7 @@ def main(argv: list[str]) -> int:
         genome_paths = []
         for seed in args.seeds:
             started = time.perf_counter()
-            genome = ec.evolve(skeleton, settings, seed, args.threads)
+            genome = evolve(skeleton, settings, seed, args.threads)
             seconds = time.perf_counter() - started
             genome_path = folder / f"seed{seed}" / "genome.npz"
             genome_path.parent.mkdir(exist_ok=True)
@@ -79,7 +79,7 @@ def main(argv: list[str]) -> int:
             total_seconds, total_steps, evolutions = total_seconds + seconds, total_steps + steps, evolutions + 1
             print(f"{name:28s} seed {seed}: {seconds:6.1f} s, {steps / 1e6:7.3f} M creature-steps, "
                   f"best fitness {float(genome['best_fitness'].max()):.3f} m", flush=True)
-        cm.choose_file(folder / "skeleton.json", genome_paths, folder / "motion.json", motion_settings, name)
+        choose_file(folder / "skeleton.json", genome_paths, folder / "motion.json", motion_settings, name)
     if evolutions:
         print(f"total: {evolutions} evolutions, {total_seconds:.1f} s ({total_seconds / evolutions:.1f} s each), "
               f"{total_steps / 1e6:.2f} M creature-steps ({total_steps / evolutions / 1e6:.3f} M each)")

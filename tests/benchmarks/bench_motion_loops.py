@@ -1,6 +1,6 @@
 """Measure and look at chosen motions: each motion.json's loop (period, cycles, seam) and a picture.
 
-    .venv/bin/python tests/benchmarks/bench_motion_loops.py RESULTS_DIR [--png-dir DIR]
+    PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_motion_loops.py RESULTS_DIR [--png-dir DIR]
 
 For every ``RESULTS_DIR/{drawing}/motion.json`` (with its skeleton.json beside it) it prints the
 chosen seed, the loop's period, cycles and seam error, and the seam error against the motion's
@@ -17,25 +17,22 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts"))
-
-import choose_motion  # noqa: E402
-from doodlewalk import creature  # noqa: E402
-from doodlewalk.formats import motion_json, skeleton_json  # noqa: E402
+from doodlewalk.formats import motion_json, skeleton_json
+from doodlewalk.motion.pose import pose_coordinates, pose_difference
+from doodlewalk.physics.body import plan_creature
 
 
 def loop_measures(motion: dict, skeleton: dict) -> dict:
     """The loop's numbers and the pose signal of a motion document (see the module docstring)."""
-    plan = creature.plan_creature(skeleton)
+    plan = plan_creature(skeleton)
     positions = np.asarray(motion["positions_m"])
     angles = np.asarray(motion["angles_rad"])
-    pose = choose_motion.pose_coordinates(positions, angles, plan)
+    pose = pose_coordinates(positions, angles, plan)
     loop = motion["loop"]
     s, e = loop["start_frame"], loop["end_frame"]
-    steps = choose_motion.pose_difference(pose[s + 1:e], pose[s:e - 1])
+    steps = pose_difference(pose[s + 1:e], pose[s:e - 1])
     frame_step = float(np.sqrt(np.mean(steps * steps)))
-    seam = choose_motion.pose_difference(pose[e], pose[s]) if e < len(pose) else np.zeros(pose.shape[1])
+    seam = pose_difference(pose[e], pose[s]) if e < len(pose) else np.zeros(pose.shape[1])
     return {
         "pose": pose,
         "plan": plan,

@@ -6,11 +6,11 @@ import jsonschema
 import pytest
 import yaml
 
-import choose_motion
 from doodlewalk.extraction import settings as extract_drawing
-from doodlewalk import creature
 from doodlewalk.export.settings import ExportSettings, SkinningSettings
 from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.physics.settings import DEFAULT_EVOLUTION, DEFAULT_PHYSICS
 from doodlewalk.preview.settings import PreviewSettings
 from doodlewalk.skeleton.settings import SkeletonSettings
 from doodlewalk.study import questionnaire
@@ -35,9 +35,9 @@ def dataclass_defaults(cls):
         ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
         ("skeleton", dataclass_defaults(SkeletonSettings)),
         ("mesh", dataclass_defaults(MeshSettings)),
-        ("physics", creature.DEFAULT_PHYSICS),
-        ("evolution", creature.DEFAULT_EVOLUTION),
-        ("motion", dataclass_defaults(choose_motion.MotionSettings)),
+        ("physics", DEFAULT_PHYSICS),
+        ("evolution", DEFAULT_EVOLUTION),
+        ("motion", dataclass_defaults(MotionSettings)),
         ("skinning", dataclass_defaults(SkinningSettings)),
         ("export", dataclass_defaults(ExportSettings)),
         ("preview", dataclass_defaults(PreviewSettings)),

@@ -12,12 +12,19 @@ import pytest
 import yaml
 from hypothesis import given, settings as hypothesis_settings, strategies as st
 
-import choose_motion
-import evolve_controller
-from choose_motion import Loop, MotionSettings, SeedMotion
-from doodlewalk import creature
+from doodlewalk.evolution.evolve import evolve
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.formats import genome_npz, motion_json, skeleton_json
+from doodlewalk.motion.choose import choose_file
+from doodlewalk.motion.loops import Loop, autocorrelation, find_loop
+from doodlewalk.motion.pose import pose_difference
+from doodlewalk.motion.seeds import SeedMotion, analyse_seed, check_fps, choice_reason, rank_seeds, score_formula, seed_score
+from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.physics.body import plan_creature
+from doodlewalk.physics.controller import network_layout
+from doodlewalk.physics.replay import replay as replay_genome
+from doodlewalk.physics.settings import full_settings
+from support.example_creatures import example_skeleton
 
 from support import REPO  # noqa: E402
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -47,7 +54,7 @@ def gait(period_s, transient_s, seconds=10.0, joints=4, seed=0):
 
 
 def frame_change(pose, s, e):
-    step = choose_motion.pose_difference(pose[s + 1:e], pose[s:e - 1])
+    step = pose_difference(pose[s + 1:e], pose[s:e - 1])
     return float(np.sqrt(np.mean(step * step)))
 
 
@@ -55,7 +62,7 @@ def frame_change(pose, s, e):
 @hypothesis_settings(max_examples=25, deadline=None)
 def test_a_gait_after_a_transient_gives_its_period_start_and_a_seamless_loop(period_s, transient_s, seed):
     pose, start = gait(period_s, transient_s, seed=seed)
-    loop = choose_motion.find_loop(pose, FPS, MotionSettings())
+    loop = find_loop(pose, FPS, MotionSettings())
     true_period = period_s * FPS
     assert loop.periodic and loop.periodicity > 0.95
     assert abs(loop.period_frames - true_period) <= 1.0
@@ -69,8 +76,8 @@ def test_a_gait_after_a_transient_gives_its_period_start_and_a_seamless_loop(per
 def test_the_loop_is_a_whole_number_of_cycles_when_one_cycle_does_not_fit_in_frames():
     # 23.4 frames per period: one cycle's seam is off by 0.4 frame, five cycles' by none.
     pose, _ = gait(23.4 / FPS, 2.0, seconds=14.0, seed=3)
-    one = choose_motion.find_loop(pose, FPS, MotionSettings(max_cycles=1))
-    five = choose_motion.find_loop(pose, FPS, MotionSettings(max_cycles=5))
+    one = find_loop(pose, FPS, MotionSettings(max_cycles=1))
+    five = find_loop(pose, FPS, MotionSettings(max_cycles=5))
     assert five.cycles == 5 and five.end - five.start == 117
     assert five.seam_error < one.seam_error / 5
 
@@ -80,7 +87,7 @@ def test_a_rolling_blob_is_periodic_in_its_turn():
     turn = -2.5 * t  # rolls clockwise: one turn every 2.51 s
     height = 0.05 * np.abs(np.sin(turn))
     pose = np.column_stack([turn, height])
-    loop = choose_motion.find_loop(pose, FPS, MotionSettings())
+    loop = find_loop(pose, FPS, MotionSettings())
     assert loop.periodic
     assert abs(loop.period_frames - 2 * np.pi / 2.5 * FPS) <= 1.0, "one turn, not half a turn"
     assert loop.seam_error < 0.02
@@ -89,35 +96,35 @@ def test_a_rolling_blob_is_periodic_in_its_turn():
 def test_a_motion_that_never_repeats_still_gets_a_loop_and_low_periodicity():
     rng = np.random.default_rng(7)
     walk = np.cumsum(rng.normal(0, 0.03, (301, 5)), axis=0)
-    loop = choose_motion.find_loop(walk, FPS, MotionSettings())
+    loop = find_loop(walk, FPS, MotionSettings())
     assert not loop.periodic and loop.periodicity < 0.5
     assert loop.cycles == 1 and FPS * 2.0 <= loop.end - loop.start <= FPS * 4.0, "a long stretch, not a twitch"
     assert loop.start >= FPS * 1.0
-    reason = choose_motion.choice_reason([_seed(1, 2.0, loop.periodicity, 0.8, loop=loop)], FPS)
+    reason = choice_reason([_seed(1, 2.0, loop.periodicity, 0.8, loop=loop)], FPS)
     assert "never becomes periodic" in reason
 
 
 def test_a_body_that_comes_to_rest_gets_periodicity_zero_and_says_so():
     pose = np.zeros((301, 4))
     pose[:40] = np.linspace(0.3, 0.0, 40)[:, None]  # settles, then stands still
-    loop = choose_motion.find_loop(pose, FPS, MotionSettings())
+    loop = find_loop(pose, FPS, MotionSettings())
     assert loop.at_rest and loop.periodicity == 0.0 and not loop.periodic
     assert loop.seam_error < 1e-9
-    assert "at rest" in choose_motion.choice_reason([_seed(1, 0.1, 0.0, 0.9, loop=loop)], FPS)
+    assert "at rest" in choice_reason([_seed(1, 0.1, 0.0, 0.9, loop=loop)], FPS)
 
 
 def test_too_short_a_replay_is_a_clear_error():
     with pytest.raises(ValueError, match="too few"):
-        choose_motion.find_loop(np.zeros((40, 3)), FPS, MotionSettings())
+        find_loop(np.zeros((40, 3)), FPS, MotionSettings())
 
 
 def test_autocorrelation_is_one_at_the_period_and_small_for_noise():
     t = np.arange(300)
     sine = np.sin(2 * np.pi * t / 20.0)[:, None]
-    r = choose_motion.autocorrelation(sine, np.array([10, 20]))
+    r = autocorrelation(sine, np.array([10, 20]))
     assert r[0] < -0.95 and r[1] > 0.99
     noise = np.random.default_rng(1).normal(size=(300, 3))
-    assert abs(choose_motion.autocorrelation(noise, np.array([20]))[0]) < 0.2
+    assert abs(autocorrelation(noise, np.array([20]))[0]) < 0.2
 
 
 # --------------------------------------------------------------------------------------
@@ -137,10 +144,10 @@ def _seed(seed, body_lengths, periodicity, pose, cause="completed", loop=None):
 def test_a_seed_ended_by_an_exploit_never_wins_over_a_clean_one(cause):
     exploit = _seed(1, 9.0, 0.95, 0.9, cause=cause)
     clean = _seed(2, 0.5, 0.4, 0.5)
-    ranked = choose_motion.rank_seeds([exploit, clean], MotionSettings())
+    ranked = rank_seeds([exploit, clean], MotionSettings())
     assert ranked[0].seed == 2
     assert exploit.score > clean.score, "it loses by its end, not by its score"
-    reason = choose_motion.choice_reason(ranked, FPS)
+    reason = choice_reason(ranked, FPS)
     assert reason.startswith("seed 2:") and f"1 ({cause})" in reason
 
 
@@ -148,26 +155,26 @@ def test_a_farther_periodic_seed_wins_and_the_reason_names_the_runner_up():
     near = _seed(1, 1.0, 0.9, 0.8)
     far = _seed(2, 2.4, 0.91, 0.78)
     far_but_erratic = _seed(3, 2.6, 0.2, 0.78)
-    ranked = choose_motion.rank_seeds([near, far, far_but_erratic], MotionSettings())
+    ranked = rank_seeds([near, far, far_but_erratic], MotionSettings())
     assert [s.seed for s in ranked] == [2, 1, 3]
-    reason = choose_motion.choice_reason(ranked, FPS)
+    reason = choice_reason(ranked, FPS)
     assert reason.startswith("seed 2: 2.40 body lengths, periodicity 0.91, pose 0.78")
     assert "next best seed 1" in reason
 
 
 def test_the_score_is_the_documented_product_and_weights_are_exponents():
-    assert choose_motion.seed_score(2.0, 0.5, 0.8, MotionSettings()) == pytest.approx(2.0 * 0.6 * 0.8)
+    assert seed_score(2.0, 0.5, 0.8, MotionSettings()) == pytest.approx(2.0 * 0.6 * 0.8)
     only_distance = MotionSettings(weight_periodicity=0.0, weight_pose=0.0)
-    assert choose_motion.seed_score(2.0, 0.0, 0.1, only_distance) == pytest.approx(2.0)
+    assert seed_score(2.0, 0.0, 0.1, only_distance) == pytest.approx(2.0)
     plain_product = MotionSettings(periodicity_floor=0.0)
-    assert choose_motion.seed_score(2.0, 0.5, 0.8, plain_product) == pytest.approx(0.8)
-    formula = choose_motion.score_formula(MotionSettings(weight_pose=2.0))
+    assert seed_score(2.0, 0.5, 0.8, plain_product) == pytest.approx(0.8)
+    formula = score_formula(MotionSettings(weight_pose=2.0))
     assert "distance^1 x (0.2 + 0.8 periodicity)^1 x pose^2" in formula and "jitter" in formula
 
 
 def test_seeds_whose_motions_never_repeat_still_rank_by_distance_and_pose():
     # Regression: with a plain product every aperiodic seed scored 0 and the choice ignored the pose.
-    ranked = choose_motion.rank_seeds([_seed(1, 2.0, 0.0, 0.3, "completed"), _seed(2, 1.5, 0.0, 0.9, "completed")],
+    ranked = rank_seeds([_seed(1, 2.0, 0.0, 0.3, "completed"), _seed(2, 1.5, 0.0, 0.9, "completed")],
                                       MotionSettings())
     assert [s.seed for s in ranked] == [2, 1] and ranked[0].score > 0
 
@@ -177,17 +184,17 @@ def test_a_dive_that_falls_at_once_does_not_beat_a_walk():
     # replayed the dive; the score now counts the share of the run it lasted, as the fitness does.
     dive, walk = _seed(1, 8.0, 0.0, 0.8, "flip"), _seed(2, 2.0, 0.6, 0.8, "completed")
     dive.lasted = 1.8 / 15.0
-    ranked = choose_motion.rank_seeds([dive, walk], MotionSettings())
+    ranked = rank_seeds([dive, walk], MotionSettings())
     assert [s.seed for s in ranked] == [2, 1]
-    assert ranked[1].score == pytest.approx(choose_motion.seed_score(8.0, 0.0, 0.8, MotionSettings()) * 0.12)
-    assert choose_motion.seed_score(8.0, 0.0, 0.8, MotionSettings()) > ranked[0].score, "farther, were it not cut short"
+    assert ranked[1].score == pytest.approx(seed_score(8.0, 0.0, 0.8, MotionSettings()) * 0.12)
+    assert seed_score(8.0, 0.0, 0.8, MotionSettings()) > ranked[0].score, "farther, were it not cut short"
 
 
 def test_when_every_seed_is_an_exploit_the_best_of_them_is_used_and_said():
-    ranked = choose_motion.rank_seeds([_seed(1, 1.0, 0.5, 0.5, "speed"), _seed(2, 2.0, 0.5, 0.5, "height")],
+    ranked = rank_seeds([_seed(1, 1.0, 0.5, 0.5, "speed"), _seed(2, 2.0, 0.5, 0.5, "height")],
                                       MotionSettings())
     assert ranked[0].seed == 2
-    assert "every seed ended by an exploit rule" in choose_motion.choice_reason(ranked, FPS)
+    assert "every seed ended by an exploit rule" in choice_reason(ranked, FPS)
 
 
 # --------------------------------------------------------------------------------------
@@ -198,11 +205,11 @@ def test_when_every_seed_is_an_exploit_the_best_of_them_is_used_and_said():
 @pytest.mark.parametrize("kind", ["stick", "quadruped", "twelve", "blob"])
 @pytest.mark.parametrize("fps", [60.0, 30.0, 12.0])
 def test_replay_frame_zero_is_the_drawn_pose_standing_on_the_ground(kind, fps):
-    skeleton = creature.example_skeleton(kind)
-    plan = creature.plan_creature(skeleton)
-    layout = creature.network_layout(plan)
+    skeleton = example_skeleton(kind)
+    plan = plan_creature(skeleton)
+    layout = network_layout(plan)
     genome = np.random.default_rng(0).normal(size=layout.n_weights)
-    replay = creature.replay(skeleton, genome, seconds=0.5, fps=fps)
+    replay = replay_genome(skeleton, genome, seconds=0.5, fps=fps)
     assert len(replay["time"]) == int(0.5 * fps) + 1 and replay["time"][1] == pytest.approx(1 / fps)
     ppm, origin = replay["pixels_per_metre"], replay["origin_px"]
     joints = {j["id"]: (j["x"], j["y"]) for j in skeleton["joints"]}
@@ -218,37 +225,37 @@ def test_replay_frame_zero_is_the_drawn_pose_standing_on_the_ground(kind, fps):
 
 @pytest.mark.parametrize("kind", ["quadruped", "twelve"])
 def test_a_real_creature_whose_motors_hold_still_comes_to_rest_and_still_gets_a_loop(kind):
-    skeleton = creature.example_skeleton(kind)
+    skeleton = example_skeleton(kind)
     # The paper's speed control: zero outputs hold every joint still.
-    settings = creature.full_settings({"physics": {"motor_control": "speed"},
+    settings = full_settings({"physics": {"motor_control": "speed"},
                                        "evolution": {"seconds": 5.0, "clock_hz": 0.0}})
-    layout = creature.network_layout(creature.plan_creature(skeleton), settings["evolution"])
+    layout = network_layout(plan_creature(skeleton), settings["evolution"])
     genome = {"weights": np.zeros(layout.n_weights), "settings": settings, "seed": np.int64(4),
               "best_fitness": np.zeros(1)}
-    seed = choose_motion.analyse_seed(skeleton, genome, MotionSettings())
+    seed = analyse_seed(skeleton, genome, MotionSettings())
     assert seed.loop.at_rest and seed.periodicity == 0.0 and seed.body_lengths < 0.01
     assert 30 <= seed.loop.start < seed.loop.end < 151 and seed.loop.seam_error < 1e-3
-    ranked = choose_motion.rank_seeds([seed], MotionSettings())
-    assert ranked[0].score < 0.2 * 0.01 and "at rest" in choose_motion.choice_reason(ranked, FPS)
+    ranked = rank_seeds([seed], MotionSettings())
+    assert ranked[0].score < 0.2 * 0.01 and "at rest" in choice_reason(ranked, FPS)
 
 
 def test_an_fps_that_does_not_divide_the_step_rate_is_refused():
     with pytest.raises(ValueError, match="must divide"):
-        choose_motion.check_fps(25.0, 60, "motion.fps")
-    assert choose_motion.check_fps(20.0, 60) == 3
+        check_fps(25.0, 60, "motion.fps")
+    assert check_fps(20.0, 60) == 3
 
 
 @pytest.fixture(scope="module")
 def tiny_genomes(tmp_path_factory):
     """Three real genomes of a quadruped from a tiny evolution (population 8, 3 generations, 2 s)."""
     folder = tmp_path_factory.mktemp("tiny") / "results" / "quadruped"
-    skeleton = creature.example_skeleton("quadruped")
+    skeleton = example_skeleton("quadruped")
     skeleton_json.write(folder / "skeleton.json", skeleton)
     settings = {"evolution": {"population": 8, "generations": 3, "seconds": 2.0}}
     paths = []
     for seed in (1, 2, 3):
         path = folder / f"seed{seed}" / "genome.npz"
-        genome_npz.write(path, evolve_controller.evolve(skeleton, settings, seed))
+        genome_npz.write(path, evolve(skeleton, settings, seed))
         paths.append(path)
     return folder, paths
 
@@ -256,7 +263,7 @@ def tiny_genomes(tmp_path_factory):
 def test_motion_json_from_real_genomes_follows_its_schema_and_contract(tiny_genomes):
     folder, genomes = tiny_genomes
     out = folder / "motion.json"
-    document = choose_motion.choose_file(folder / "skeleton.json", genomes, out, MotionSettings())
+    document = choose_file(folder / "skeleton.json", genomes, out, MotionSettings())
     motion = motion_json.read(out)
     assert motion == json.loads(out.read_text()) and motion["format"] == "doodlewalk.motion/1"
     assert [s["seed"] for s in motion["seeds"]] == [1, 2, 3] and motion["chosen_seed"] in (1, 2, 3)
@@ -267,10 +274,10 @@ def test_motion_json_from_real_genomes_follows_its_schema_and_contract(tiny_geno
     # The replay of the chosen genome is the evolution's run: its fitness is the evolution's best.
     chosen = next(s for s in motion["seeds"] if s["seed"] == motion["chosen_seed"])
     genome = genome_npz.read(genomes[motion["chosen_seed"] - 1])
-    replay = creature.replay(creature.example_skeleton("quadruped"), genome["weights"], genome["settings"])
+    replay = replay_genome(example_skeleton("quadruped"), genome["weights"], genome["settings"])
     assert replay["fitness"] == pytest.approx(chosen["fitness"], abs=1e-6)
     positions = np.asarray(motion["positions_m"])
-    root = creature.example_skeleton("quadruped")["root_bone"]
+    root = example_skeleton("quadruped")["root_bone"]
     advance = positions[loop["end_frame"], root, 0] - positions[loop["start_frame"], root, 0]
     assert loop["distance_m"] == pytest.approx(advance, abs=1e-6)
     assert document["choice"]["reason"].startswith(f"seed {motion['chosen_seed']}:")
@@ -279,15 +286,15 @@ def test_motion_json_from_real_genomes_follows_its_schema_and_contract(tiny_geno
 def test_the_same_genomes_give_the_same_bytes(tiny_genomes, tmp_path):
     folder, genomes = tiny_genomes
     a, b = tmp_path / "a.json", tmp_path / "b.json"
-    choose_motion.choose_file(folder / "skeleton.json", genomes, a, MotionSettings())
-    choose_motion.choose_file(folder / "skeleton.json", list(reversed(genomes)), b, MotionSettings())
+    choose_file(folder / "skeleton.json", genomes, a, MotionSettings())
+    choose_file(folder / "skeleton.json", list(reversed(genomes)), b, MotionSettings())
     assert a.read_bytes() == b.read_bytes()
 
 
 def test_a_broken_motion_file_is_an_error_naming_it(tiny_genomes, tmp_path):
     folder, genomes = tiny_genomes
     good = tmp_path / "motion.json"
-    choose_motion.choose_file(folder / "skeleton.json", genomes, good, MotionSettings())
+    choose_file(folder / "skeleton.json", genomes, good, MotionSettings())
     motion = json.loads(good.read_text())
     for breakage, message in [
         (lambda m: m.pop("loop"), "loop"),
@@ -308,15 +315,15 @@ def test_a_broken_motion_file_is_an_error_naming_it(tiny_genomes, tmp_path):
 def test_too_short_a_replay_of_a_real_genome_says_which_setting_to_change(tiny_genomes, tmp_path):
     folder, genomes = tiny_genomes
     with pytest.raises(ValueError, match="seed1/genome.npz.*too few.*motion.seconds"):
-        choose_motion.choose_file(folder / "skeleton.json", genomes, tmp_path / "motion.json",
+        choose_file(folder / "skeleton.json", genomes, tmp_path / "motion.json",
                                   MotionSettings(seconds=1.2))
 
 
 def test_a_genome_of_another_skeleton_is_an_error_naming_it(tiny_genomes, tmp_path):
     folder, genomes = tiny_genomes
-    skeleton_json.write(tmp_path / "skeleton.json", dict(creature.example_skeleton("stick"), drawing="quadruped"))
+    skeleton_json.write(tmp_path / "skeleton.json", dict(example_skeleton("stick"), drawing="quadruped"))
     with pytest.raises(ValueError, match="seed1/genome.npz"):
-        choose_motion.choose_file(tmp_path / "skeleton.json", genomes, tmp_path / "motion.json", MotionSettings())
+        choose_file(tmp_path / "skeleton.json", genomes, tmp_path / "motion.json", MotionSettings())
     assert not (tmp_path / "motion.json").exists()
 
 
@@ -345,14 +352,14 @@ def test_the_rule_chooses_a_motion_from_a_tiny_evolution(tmp_path):
 def test_a_run_that_ended_early_gives_only_frames_the_evolution_scored(tmp_path):
     """Regression: the replay went on after an early end and the loop could be cut from frames
     after the body flipped, which the evolution never scored."""
-    skeleton = creature.example_skeleton("stick")
+    skeleton = example_skeleton("stick")
     skeleton_json.write(tmp_path / "skeleton.json", skeleton)
     # A flip limit so tight that every run ends early (stick figures wobble more than 0.02 rad).
     settings = {"evolution": {"population": 8, "generations": 2, "seconds": 3.0, "flip_limit_rad": 0.02}}
     path = tmp_path / "seed1" / "genome.npz"
-    genome_npz.write(path, evolve_controller.evolve(skeleton, settings, 1))
+    genome_npz.write(path, evolve(skeleton, settings, 1))
     out = tmp_path / "motion.json"
-    choose_motion.choose_file(tmp_path / "skeleton.json", [path], out, MotionSettings())
+    choose_file(tmp_path / "skeleton.json", [path], out, MotionSettings())
     motion = motion_json.read(out)
     seed = motion["seeds"][0]
     assert seed["cause"] == "flip" and seed["end_time_s"] < 3.0
