@@ -2,14 +2,14 @@
 
 Three ways, in one run, and prints the ratios:
 
-1. doodlewalk: ``evolve_controller.evolve`` (each generation batched, split over --threads
+1. doodlewalk: ``doodlewalk.evolution.evolve.evolve`` (each generation batched, split over --threads
    processes);
 2. a plain loop: the same optimizer and settings, every individual simulated alone in its own
    world, one after the other, on one core (the same code with a batch of one, so it follows
    the same evolution: results are identical, only the time differs);
 3. the floor: "Box2D's Step calls plus the unavoidable motor writes" for the same physics.
    Every generation's genomes are simulated once more, untimed, to record the motor speeds
-   the controllers wrote at every step (``creature.simulate(..., command_log=...)``). The
+   the controllers wrote at every step (``simulate(..., command_log=...)``). The
    floor then builds the same worlds (same bodies and joints, fresh, as the evolution does),
    and for each step writes the recorded speeds to the motors of the individuals still
    running and calls ``Step`` on their worlds, stopping each individual after exactly as many
@@ -22,7 +22,7 @@ Three ways, in one run, and prints the ratios:
    doodlewalk's own overhead.
 
 Targets on a 2-core machine: (1) <= 30 s, (2)/(1) >= 2.2, (1)/(3) <= 1.35. Not a test:
-run ``python tests/benchmarks/bench_evolution.py [--skeleton results/x/skeleton.json]``.
+run ``PYTHONPATH=scripts:tests python tests/benchmarks/bench_evolution.py [--skeleton results/x/skeleton.json]``.
 ``--plain-generations`` times fewer generations of the plain loop and scales up by
 creature-steps (it is slow). Check the machine is quiet first (``uptime``); the evolution and
 the floor are each timed ``--repeats`` times (default 3), alternating, and the fastest of each
@@ -32,22 +32,28 @@ is compared, so a burst of load from another program does not decide the ratio.
 from __future__ import annotations
 
 import argparse
+import importlib
 import multiprocessing
 import os
 import sys
 import time
 from collections import deque
 from itertools import repeat
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+from doodlewalk.evolution.evaluator import POOL_FRACTION, PopulationEvaluator
+from doodlewalk.evolution.evolve import evolve
+from doodlewalk.evolution.optimizers import make_optimizer
+from doodlewalk.formats import skeleton_json
+from doodlewalk.physics.body import Blueprint, plan_creature
+from doodlewalk.physics.controller import network_layout
+from doodlewalk.physics.engine import SET_SPEED, STEP
+from doodlewalk.physics.settings import DEFAULT_EVOLUTION, full_settings
+from doodlewalk.physics.simulation import evaluate, simulate
+from support.example_creatures import example_skeleton
 
-import evolve_controller as ec  # noqa: E402
-import nevergrad  # noqa: E402,F401  (imported before timing: its import is no part of either loop)
-from doodlewalk import creature  # noqa: E402
-from doodlewalk.formats import skeleton_json  # noqa: E402
+importlib.import_module("nevergrad")  # before timing: its import is no part of either loop
 
 _FLOOR: dict = {}
 
@@ -55,7 +61,7 @@ _FLOOR: dict = {}
 def record_share(plan, settings, genomes):
     """Simulate one share untimed; return its steps per individual and (step, speeds) commands."""
     log: list = []
-    evaluation, _ = creature.simulate(plan, genomes, settings, command_log=log)
+    evaluation, _ = simulate(plan, genomes, settings, command_log=log)
     return evaluation.steps.copy(), log
 
 
@@ -66,7 +72,7 @@ def floor_process(index: int) -> float:
     vi, pi = physics["velocity_iterations"], physics["position_iterations"]
     started = time.perf_counter()
     for steps, log in shares:
-        blueprint = creature.Blueprint(plan, physics)
+        blueprint = Blueprint(plan, physics)
         builts = [blueprint.build() for _ in steps]
         live = -1
         for k, ids, speeds in log:
@@ -74,8 +80,8 @@ def floor_process(index: int) -> float:
                 live = len(ids)
                 worlds = [builts[i].world for i in ids]
                 joints = [j for i in ids for j in builts[i].joints]
-            deque(map(creature._SET_SPEED, joints, speeds.ravel().tolist()), maxlen=0)
-            deque(map(creature._STEP, worlds, repeat(dt), repeat(vi), repeat(pi)), maxlen=0)
+            deque(map(SET_SPEED, joints, speeds.ravel().tolist()), maxlen=0)
+            deque(map(STEP, worlds, repeat(dt), repeat(vi), repeat(pi)), maxlen=0)
     return time.perf_counter() - started
 
 
@@ -102,21 +108,21 @@ def main(argv):
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--repeats", type=int, default=3,
                         help="time the evolution and the floor this many times each, alternating; report the fastest")
-    parser.add_argument("--optimizer", default=creature.DEFAULT_EVOLUTION["optimizer"])
+    parser.add_argument("--optimizer", default=DEFAULT_EVOLUTION["optimizer"])
     parser.add_argument("--pool-fraction", type=float, default=None,
                         help="each process's batch as a fraction of its share (default: the stage's)")
     args = parser.parse_args(argv)
-    skeleton = skeleton_json.read(args.skeleton) if args.skeleton else creature.example_skeleton("twelve")
-    settings = creature.full_settings({"evolution": {"generations": args.generations, "population": args.population,
+    skeleton = skeleton_json.read(args.skeleton) if args.skeleton else example_skeleton("twelve")
+    settings = full_settings({"evolution": {"generations": args.generations, "population": args.population,
                                                      "seconds": args.seconds, "optimizer": args.optimizer}})
-    plan = creature.plan_creature(skeleton, settings["physics"])
+    plan = plan_creature(skeleton, settings["physics"])
     print(f"{skeleton['drawing']}: {plan.n_bones} bones, {args.generations} x {args.population} x {args.seconds} s, "
           f"optimizer {args.optimizer}, {args.threads} processes, pool fraction "
-          f"{ec.POOL_FRACTION if args.pool_fraction is None else args.pool_fraction}; load average {os.getloadavg()[0]:.2f}")
+          f"{POOL_FRACTION if args.pool_fraction is None else args.pool_fraction}; load average {os.getloadavg()[0]:.2f}")
 
     # 1. doodlewalk, keeping each generation's genomes and steps (cheap copies).
     generations, steps_per_generation = [], []
-    original = ec.PopulationEvaluator.__call__
+    original = PopulationEvaluator.__call__
 
     def keeping_call(self, genomes):
         result = original(self, genomes)
@@ -124,11 +130,11 @@ def main(argv):
         steps_per_generation.append(result.steps.copy())
         return result
 
-    ec.PopulationEvaluator.__call__ = keeping_call
+    PopulationEvaluator.__call__ = keeping_call
     started = time.perf_counter()
-    genome = ec.evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
+    genome = evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
     evolution_times = [time.perf_counter() - started]
-    ec.PopulationEvaluator.__call__ = original
+    PopulationEvaluator.__call__ = original
     steps = np.concatenate(steps_per_generation)
     full = args.generations * args.population * round(args.seconds * settings["physics"]["steps_per_second"])
     print(f"doodlewalk evolution: {evolution_times[0]:.2f} s; best {genome['best_fitness'].max():.3f} m; "
@@ -145,17 +151,17 @@ def main(argv):
                 shares[p].append((recorded, log))
     _FLOOR.update(plan=plan, physics=settings["physics"], shares=shares)
     floor_times = []
-    for repeat in range(args.repeats):
-        if repeat:  # evolution and floor alternate, so a burst of outside load hits both alike
+    for attempt in range(args.repeats):
+        if attempt:  # evolution and floor alternate, so a burst of outside load hits both alike
             started = time.perf_counter()
-            again = ec.evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
+            again = evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
             evolution_times.append(time.perf_counter() - started)
             assert np.array_equal(again["weights"], genome["weights"]), "not deterministic"
         started = time.perf_counter()
         with multiprocessing.get_context("fork").Pool(args.threads) as pool:
             per_process = pool.map(floor_process, range(args.threads))
         floor_times.append(time.perf_counter() - started)
-        print(f"run {repeat + 1}: evolution {evolution_times[-1]:.2f} s, floor (build worlds + motor writes + Step, "
+        print(f"run {attempt + 1}: evolution {evolution_times[-1]:.2f} s, floor (build worlds + motor writes + Step, "
               f"same creature-steps) {floor_times[-1]:.2f} s (processes {', '.join(f'{t:.2f}' for t in per_process)} s)"
               f"; ratio {evolution_times[-1] / floor_times[-1]:.2f}", flush=True)
     _FLOOR.clear()
@@ -163,13 +169,13 @@ def main(argv):
 
     # 2. plain loop: one world at a time, one core.
     plain_generations = args.plain_generations or args.generations
-    optimizer = ec.make_optimizer(args.optimizer, creature.network_layout(plan).n_weights, settings["evolution"],
+    optimizer = make_optimizer(args.optimizer, network_layout(plan).n_weights, settings["evolution"],
                                   args.seed)
     started = time.perf_counter()
     plain_steps = 0
     for g in range(plain_generations):
         genomes = optimizer.ask()
-        results = [creature.evaluate(plan, genomes[i:i + 1], settings) for i in range(len(genomes))]
+        results = [evaluate(plan, genomes[i:i + 1], settings) for i in range(len(genomes))]
         optimizer.tell(genomes, np.array([r.fitness[0] for r in results]))
         plain_steps += sum(int(r.steps[0]) for r in results)
     scale = steps.sum() / max(plain_steps, 1) if plain_generations != args.generations else 1.0

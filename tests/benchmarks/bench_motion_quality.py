@@ -12,8 +12,8 @@ branching joints), the best of five seeds moves at least one body length in 15 s
 best genome is not ended by an exploit rule (speed, height). The strict line also requires
 that the best genome's run is not ended at all (no flip, no jitter).
 
-    python tests/benchmarks/bench_motion_quality.py --seeds 1 2 3 4 5            # paper settings
-    python tests/benchmarks/bench_motion_quality.py --set evolution.generations=20 --set evolution.population=50
+    PYTHONPATH=scripts python tests/benchmarks/bench_motion_quality.py --seeds 1 2 3 4 5            # paper settings
+    PYTHONPATH=scripts python tests/benchmarks/bench_motion_quality.py --set evolution.generations=20 --set evolution.population=50
 
 Not a test (it evolves 5 x 40 drawings; hours at the paper's setting on two cores).
 """
@@ -28,14 +28,13 @@ import time
 from collections import Counter
 from pathlib import Path
 
-import numpy as np
+from doodlewalk.evolution.evolve import evolve
+from doodlewalk.formats import skeleton_json
+from doodlewalk.physics.body import plan_creature
+from doodlewalk.physics.replay import replay
+from doodlewalk.physics.settings import full_settings
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-
-import evolve_controller as ec  # noqa: E402
-from doodlewalk import creature  # noqa: E402
-from doodlewalk.formats import skeleton_json  # noqa: E402
 
 LIMB_PARTS = {"arm", "leg", "wing"}
 
@@ -73,7 +72,7 @@ def main(argv):
         name, _, value = item.partition("=")
         section, _, key = name.partition(".")
         settings[section][key] = yaml.safe_load(value)
-    full = creature.full_settings(settings)
+    full = full_settings(settings)
     paths = args.skeletons or sorted(glob.glob(str(ROOT / "results" / "*" / "skeleton.json")))
     ev = full["evolution"]
     header = (f"{len(paths)} drawings x seeds {args.seeds}; {ev['generations']} generations x {ev['population']} x "
@@ -84,12 +83,12 @@ def main(argv):
     started = time.perf_counter()
     for path in paths:
         skeleton = skeleton_json.read(path)
-        plan = creature.plan_creature(skeleton, full["physics"])
+        plan = plan_creature(skeleton, full["physics"])
         limbs = limb_count(skeleton, Path(args.ground_truth))
         results = []
         for seed in args.seeds:
-            genome = ec.evolve(skeleton, full, seed, args.threads)
-            frames = creature.replay(skeleton, genome["weights"], full, fps=10)
+            genome = evolve(skeleton, full, seed, args.threads)
+            frames = replay(skeleton, genome["weights"], full, fps=10)
             rise = float(frames["positions"][:, plan.root, 1].max() - frames["positions"][0, plan.root, 1])
             results.append((abs(frames["distance"]) / plan.body_length_m, frames["cause"], frames["end_time"],
                             rise / plan.height_m, seed, float(genome["best_fitness"].max())))

@@ -5,11 +5,11 @@ prints, per optimizer, the mean over drawings and seeds of the best-so-far fitne
 report generations, then the same per drawing (mean over seeds), the share of drawings whose
 best seed moved at least one body length, and the time. Meant for the real corpus:
 
-    python tests/benchmarks/bench_optimizers.py results/{03_quadruped_marker,13_stick_figure_marker}/skeleton.json \
+    PYTHONPATH=scripts:tests python tests/benchmarks/bench_optimizers.py results/{03_quadruped_marker,13_stick_figure_marker}/skeleton.json \
         --seeds 1 2 3 --optimizers CMA TwoPointsDE GA --out /tmp/optimizers_table.txt
 
-Without skeleton paths it uses the built-in example creatures (fewer than the 6 drawings the
-choice of the default needs). Not a test.
+Without skeleton paths it uses the example creatures of ``tests/support`` (fewer than the 6
+drawings the choice of the default needs; hence ``tests`` on PYTHONPATH). Not a test.
 """
 
 from __future__ import annotations
@@ -21,11 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-
-import evolve_controller as ec  # noqa: E402
-from doodlewalk import creature  # noqa: E402
-from doodlewalk.formats import skeleton_json  # noqa: E402
+from doodlewalk.evolution.evolve import evolve
+from doodlewalk.formats import skeleton_json
+from support.example_creatures import example_skeleton
 
 
 def main(argv):
@@ -43,7 +41,7 @@ def main(argv):
     if args.skeletons:
         skeletons = [skeleton_json.read(path) for path in args.skeletons]
     else:
-        skeletons = [creature.example_skeleton(kind) for kind in ("stick", "quadruped", "twelve", "blob")]
+        skeletons = [example_skeleton(kind) for kind in ("stick", "quadruped", "twelve", "blob")]
     report = [g for g in args.report if g <= args.generations]
     title = (f"{len(skeletons)} drawings x {len(args.seeds)} seeds {args.seeds}, {args.generations} generations x "
              f"{args.population} individuals x {args.seconds} s; best-so-far fitness (m), mean over seeds")
@@ -59,7 +57,7 @@ def main(argv):
             best_of_seeds, runs = [], []
             for seed in args.seeds:
                 one = time.perf_counter()
-                genome = ec.evolve(skeleton, settings, seed, args.threads)
+                genome = evolve(skeleton, settings, seed, args.threads)
                 runs.append(np.maximum.accumulate(genome["best_fitness"]))
                 best_of_seeds.append(abs(float(genome["best_distance_m"])) / float(genome["body_length_m"]))
                 print(f"  {name} {skeleton['drawing']} seed {seed}: best {runs[-1][-1]:.3f} m "

@@ -1,14 +1,22 @@
-"""Tests of the evolve_controller stage (plot_fitness's are in tests/unit/study/test_fitness_figures.py)."""
+"""Tests of the evolution (doodlewalk.evolution, stage evolve_controller).
+
+plot_fitness's tests are in tests/unit/study/test_fitness_figures.py.
+"""
 
 import zipfile
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-import evolve_controller as ec
-from doodlewalk import creature
+from doodlewalk.evolution.evolve import evolve_file
+from doodlewalk.evolution.optimizers import OPTIMIZERS, GeneticAlgorithm, make_optimizer
 from doodlewalk.formats import genome_npz, skeleton_json
+from doodlewalk.physics.body import plan_creature
+from doodlewalk.physics.controller import network_layout
+from doodlewalk.physics.settings import evolution_settings, full_settings
+from doodlewalk.physics.simulation import CAUSES, evaluate
+from support.example_creatures import example_skeleton
+from support.stage_scripts import run_script, run_under_snakemake
 
 TINY = {"evolution": {"population": 6, "generations": 2, "seconds": 1.0}}
 
@@ -16,13 +24,13 @@ TINY = {"evolution": {"population": 6, "generations": 2, "seconds": 1.0}}
 @pytest.fixture()
 def skeleton_file(tmp_path):
     path = tmp_path / "skeleton.json"
-    skeleton_json.write(path, creature.example_skeleton("quadruped"))
+    skeleton_json.write(path, example_skeleton("quadruped"))
     return path
 
 
 def test_ga_elitism_and_determinism():
     def run(seed):
-        ga = ec.GeneticAlgorithm(5, 8, seed)
+        ga = GeneticAlgorithm(5, 8, seed)
         first = ga.ask()
         fitness = -np.sum(first ** 2, axis=1)
         ga.tell(first, fitness)
@@ -36,16 +44,16 @@ def test_ga_elitism_and_determinism():
 
 
 def test_ga_improves_a_simple_function():
-    ga = ec.GeneticAlgorithm(4, 30, 0, mutation_probability=0.5)
+    ga = GeneticAlgorithm(4, 30, 0, mutation_probability=0.5)
     for _ in range(30):
         genomes = ga.ask()
         ga.tell(genomes, -np.sum((genomes - 1.0) ** 2, axis=1))
     assert np.max(-np.sum((ga.ask() - 1.0) ** 2, axis=1)) > -0.1
 
 
-@pytest.mark.parametrize("name", ec.OPTIMIZERS)
+@pytest.mark.parametrize("name", OPTIMIZERS)
 def test_every_optimizer_asks_and_tells(name):
-    optimizer = ec.make_optimizer(name, 7, creature.evolution_settings({"population": 5, "generations": 2}), 3)
+    optimizer = make_optimizer(name, 7, evolution_settings({"population": 5, "generations": 2}), 3)
     for _ in range(2):
         genomes = optimizer.ask()
         assert genomes.shape == (5, 7)
@@ -59,9 +67,9 @@ def members(path):
 
 def test_same_inputs_give_the_same_bytes(tmp_path, skeleton_file):
     a, b, c = tmp_path / "a.npz", tmp_path / "b.npz", tmp_path / "c.npz"
-    ec.evolve_file(skeleton_file, a, TINY, 4, 1, tmp_path / "a.log")
-    ec.evolve_file(skeleton_file, b, TINY, 4, 1, tmp_path / "b.log")
-    ec.evolve_file(skeleton_file, c, TINY, 4, 2, tmp_path / "c.log")  # two processes
+    evolve_file(skeleton_file, a, TINY, 4, 1, tmp_path / "a.log")
+    evolve_file(skeleton_file, b, TINY, 4, 1, tmp_path / "b.log")
+    evolve_file(skeleton_file, c, TINY, 4, 2, tmp_path / "c.log")  # two processes
     assert list(members(a)) == [f"{key}.npy" for key in genome_npz.KEYS]
     assert a.read_bytes() == b.read_bytes() == c.read_bytes(), "the genome holds no wall time"
     log = (tmp_path / "a.log").read_text().splitlines()
@@ -70,36 +78,36 @@ def test_same_inputs_give_the_same_bytes(tmp_path, skeleton_file):
 
 def test_genome_file_content(tmp_path, skeleton_file):
     path = tmp_path / "genome.npz"
-    ec.evolve_file(skeleton_file, path, TINY, 0, 1)
+    evolve_file(skeleton_file, path, TINY, 0, 1)
     genome = genome_npz.read(path)
     with np.load(path, allow_pickle=False) as data:  # a plain NPZ, no pickles
         assert set(data.files) == set(genome_npz.KEYS)
-    plan = creature.plan_creature(creature.example_skeleton("quadruped"))
-    layout = creature.network_layout(plan)
+    plan = plan_creature(example_skeleton("quadruped"))
+    layout = network_layout(plan)
     assert genome["layout"] == layout.as_dict()
     assert genome["weights"].shape == (layout.n_weights,)
-    assert genome["settings"] == creature.full_settings(TINY)
+    assert genome["settings"] == full_settings(TINY)
     assert genome["best_fitness"].shape == genome["mean_fitness"].shape == (2,)
     assert genome["early_ends"].sum(axis=1).tolist() == [6, 6]
-    assert list(genome["early_end_causes"]) == list(creature.CAUSES)
+    assert list(genome["early_end_causes"]) == list(CAUSES)
     # The stored best genome scores its recorded best fitness when replayed.
-    replayed = creature.evaluate(plan, genome["weights"][None], genome["settings"])
+    replayed = evaluate(plan, genome["weights"][None], genome["settings"])
     assert replayed.fitness[0] == pytest.approx(genome["best_fitness"].max())
 
 
 def test_snakemake_and_command_line_entry_points(tmp_path, skeleton_file):
     out = tmp_path / "seed7" / "genome.npz"
-    fake = SimpleNamespace(input=SimpleNamespace(skeleton=str(skeleton_file)),
-                           output=SimpleNamespace(genome=str(out)), params=SimpleNamespace(settings=TINY),
-                           wildcards=SimpleNamespace(seed="7"), threads=1, log=[str(tmp_path / "evolve.log")])
-    ec.run(fake)
+    # Two processes: the pool's workers take their functions from the package, not the script.
+    run_under_snakemake("evolve_controller", input={"skeleton": skeleton_file}, output={"genome": out},
+                        params={"settings": TINY}, wildcards={"drawing": "quadruped", "seed": "7"}, threads=2,
+                        log=[tmp_path / "evolve.log"])
     assert int(genome_npz.read(out)["seed"]) == 7
     cli = tmp_path / "cli.npz"
-    ec.main([str(skeleton_file), str(cli), "--seed", "7", "--set", "evolution.population=6",
-             "--set", "evolution.generations=2", "--set", "evolution.seconds=1.0"])
+    run_script("evolve_controller", skeleton_file, cli, "--seed", "7", "--set", "evolution.population=6",
+               "--set", "evolution.generations=2", "--set", "evolution.seconds=1.0")
     assert members(cli)["weights.npy"] == members(out)["weights.npy"]
 
 
 def test_unknown_optimizer_setting_is_named(skeleton_file, tmp_path):
     with pytest.raises(KeyError, match="popsize"):
-        ec.evolve_file(skeleton_file, tmp_path / "x.npz", {"evolution": {"popsize": 3}}, 0, 1)
+        evolve_file(skeleton_file, tmp_path / "x.npz", {"evolution": {"popsize": 3}}, 0, 1)
