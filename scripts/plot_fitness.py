@@ -2,7 +2,7 @@
 
 Input: the drawing's genome NPZs (``results/{drawing}/seed{seed}/genome.npz``); output
 ``fitness.png``. Solid lines are each seed's best fitness of the generation, dashed lines
-of the same colour its mean, in metres (see :mod:`doodlewalk.creature` for the fitness).
+of the same colour its mean, in metres (see :mod:`doodlewalk.physics` for the fitness).
 """
 
 import argparse

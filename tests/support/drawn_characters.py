@@ -4,7 +4,7 @@ The mesh stage (mesh.obj) and the motion choice (motion.json) are written by oth
 these helpers make inputs in the same formats (CONTRACTS.md) so the export can be tested on
 its own: a grid triangulation of a mask (each grid cell the mask covers becomes two
 triangles), written and read as ``doodlewalk.mesh/1`` OBJ text, and a ``doodlewalk.motion/1``
-document from ``creature.replay`` of a random genome.
+document from :func:`doodlewalk.physics.replay.replay` of a random genome.
 """
 
 from pathlib import Path
@@ -12,7 +12,11 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from doodlewalk import creature
+from doodlewalk.physics.body import plan_creature
+from doodlewalk.physics.controller import network_layout
+from doodlewalk.physics.replay import replay as replay_genome
+from doodlewalk.physics.settings import full_settings
+from support.example_creatures import example_skeleton
 
 
 def grid_mesh(mask: np.ndarray, step: int, cover: str = "centre") -> tuple[np.ndarray, np.ndarray]:
@@ -97,13 +101,13 @@ def motion_document(skeleton: dict, seed: int = 0, seconds: float = 4.0, fps: fl
     """A ``doodlewalk.motion/1`` document: the replay of a random genome, with the given loop frames.
 
     The early-end rules are off, so the replay (which stops at a run's end) lasts ``seconds``."""
-    settings = creature.full_settings({"evolution": {
+    settings = full_settings({"evolution": {
         "touch_height_fraction": 0.0, "min_stature_fraction": 0.0, "flip_limit_rad": 1e9,
         "max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9, "max_rise_heights": 1e9}})
-    plan = creature.plan_creature(skeleton, settings["physics"])
-    layout = creature.network_layout(plan, settings["evolution"])
+    plan = plan_creature(skeleton, settings["physics"])
+    layout = network_layout(plan, settings["evolution"])
     genome = np.random.default_rng(seed).normal(0.0, genome_scale, layout.n_weights)
-    replay = creature.replay(skeleton, genome, settings, seconds=seconds, fps=fps)
+    replay = replay_genome(skeleton, genome, settings, seconds=seconds, fps=fps)
     start, end = loop
     positions, angles = replay["positions"], replay["angles"]
     root = skeleton["root_bone"]
@@ -127,10 +131,10 @@ def motion_document(skeleton: dict, seed: int = 0, seconds: float = 4.0, fps: fl
 def stick_character(scale: int = 2) -> dict:
     """A drawn stick-figure-like character: mask, sprite (BGRA, PNG bytes), skeleton, sprite box.
 
-    Built from ``creature.example_skeleton("stick")`` with each bone painted as a thick stroke
+    Built from ``example_skeleton("stick")`` with each bone painted as a thick stroke
     of its own colour, so a render shows which part went where.
     """
-    skeleton = creature.example_skeleton("stick")
+    skeleton = example_skeleton("stick")
     for joint in skeleton["joints"]:
         joint["x"] *= scale
         joint["y"] *= scale

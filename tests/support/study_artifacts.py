@@ -18,11 +18,12 @@ import numpy as np
 from PIL import Image
 from scipy.spatial import Delaunay
 
-from doodlewalk import creature
 from doodlewalk.formats import character_json, mask_png, skeleton_json
+from doodlewalk.physics.body import plan_creature
 from doodlewalk.study.questionnaire import LIKERT_KEYS
 
 from support import REPO
+from support.example_creatures import example_skeleton
 
 
 def study_generator(name: str):
@@ -149,7 +150,7 @@ def write_gif(path: Path, sprite: np.ndarray, frames: int = 8) -> None:
 
 def make_drawing_artifacts(folder: Path, kind: str = "quadruped") -> dict[str, Path]:
     """Every artifact the pipeline figure reads, for one small example creature; returns the paths by key."""
-    skeleton = creature.example_skeleton(kind)
+    skeleton = example_skeleton(kind)
     drawing = skeleton["drawing"]
     results = folder / drawing
     results.mkdir(parents=True, exist_ok=True)
@@ -170,7 +171,7 @@ def make_drawing_artifacts(folder: Path, kind: str = "quadruped") -> dict[str, P
     skeleton_json.write(paths["skeleton"], skeleton)
     vertices, triangles = grid_mesh(mask)
     write_obj(paths["mesh"], vertices, triangles, drawing, (width, height))
-    plan = creature.plan_creature(skeleton)
+    plan = plan_creature(skeleton)
     world = np.stack([(vertices[:, 0] - plan.origin_px[0]) / plan.pixels_per_metre,
                       (plan.origin_px[1] - vertices[:, 1]) / plan.pixels_per_metre], axis=1)
     bones, weights = nearest_bone_weights(vertices, skeleton)

@@ -12,7 +12,7 @@ decides it from the skeleton as drawn, with the rule the gait measures use:
 * Every other limb (legs, hanging arms, a bug's side legs, a worm's whole body) is a
   **support**: it may touch the ground.
 
-Heights are measured on the parts' physical shapes as :mod:`doodlewalk.creature` builds them
+Heights are measured on the parts' physical shapes as :mod:`doodlewalk.physics` builds them
 (capsules of the bone's length and width, each at least ``min_part_m``), in metres, y up, so
 the roles, the evolution's contact rule and the gait benchmark agree on one body.
 """

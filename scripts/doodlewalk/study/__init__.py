@@ -30,7 +30,7 @@ This stage turns the workflow's artifacts into the same tables and figures, in
   averaged over all drawings, with the spread (the paper's Figure 2);
 * ``plot_fitness`` (:mod:`.fitness`): one drawing's genome NPZs -> ``results/{drawing}/fitness.png``:
   each seed's best fitness of the generation (solid) and its mean (dashed, same colour), in metres
-  (see :mod:`doodlewalk.creature` for the fitness);
+  (see :mod:`doodlewalk.physics` for the fitness);
 * ``plot_satisfaction_examples`` (:mod:`.examples`, the paper's Figure 8): ``responses.json`` and
   the ``preview.gif`` of every drawing that has one -> ``satisfaction_examples.png``: one row per
   satisfaction level, each a film strip of frames from the preview of one drawing whose child gave
@@ -38,7 +38,7 @@ This stage turns the workflow's artifacts into the same tables and figures, in
 * ``plot_pipeline`` (:mod:`.pipeline_figure`, the paper's Figure 1): one drawing's photo,
   ``mask.png``, ``character.json``, ``sprite.png``, ``skeleton.json``, ``mesh.obj``,
   ``{drawing}.glb`` and ``preview.gif`` -> ``pipeline.png``: photo, mask, skeleton, physics body
-  (the creature plan's parts from :func:`doodlewalk.creature.plan_creature`), mesh over the sprite,
+  (the creature plan's parts from :func:`doodlewalk.physics.body.plan_creature`), mesh over the sprite,
   skinning weights (the GLB's ``JOINTS_0`` / ``WEIGHTS_0``: each vertex coloured by its bones'
   colours, blended by weight) and frames of the animation. Frames follow the artifact contracts
   (CONTRACTS.md): the pixel frame of the photo and mask (x right, y down), and the world frame of

@@ -5,7 +5,7 @@
   drawings, as a figure (lines and ±1 sd bands) and a CSV;
 * rule ``plot_fitness``: one drawing's genomes -> ``fitness.png``: solid lines are each seed's best
   fitness of the generation, dashed lines of the same colour its mean, in metres (see
-  :mod:`doodlewalk.creature` for the fitness).
+  :mod:`doodlewalk.physics` for the fitness).
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 From one drawing's photo, ``mask.png``, ``character.json``, ``sprite.png``, ``skeleton.json``,
 ``mesh.obj``, ``{drawing}.glb`` and ``preview.gif``: photo, mask, skeleton, physics body (the
-creature plan's parts from :func:`doodlewalk.creature.plan_creature`), mesh over the sprite,
+creature plan's parts from :func:`doodlewalk.physics.body.plan_creature`), mesh over the sprite,
 skinning weights (the GLB's ``JOINTS_0`` / ``WEIGHTS_0``: each vertex coloured by its bones'
 colours, blended by weight) and frames of the animation.
 
@@ -18,7 +18,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 from PIL import Image, ImageOps
 
-from doodlewalk import creature
+from doodlewalk.physics import body
 from doodlewalk.formats import character_json, glb, mask_png, mesh_obj, skeleton_json
 from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
 from doodlewalk.study.examples import film_strip, read_gif_frames
@@ -52,7 +52,7 @@ def world_from_pixels(points_px: np.ndarray, origin_px: Sequence[float], ppm: fl
     return np.stack([(points_px[:, 0] - origin_px[0]) / ppm, (origin_px[1] - points_px[:, 1]) / ppm], axis=1)
 
 
-def part_outlines(plan: creature.Plan) -> np.ndarray:
+def part_outlines(plan: body.Plan) -> np.ndarray:
     """(B, 8, 2) world-frame outlines of the physics parts at the start pose, in metres."""
     cos, sin = np.cos(plan.angles)[:, None], np.sin(plan.angles)[:, None]
     local = plan.polygons
@@ -66,7 +66,7 @@ def vertex_colours(bones: np.ndarray, weights: np.ndarray, colours: np.ndarray) 
 
 
 def pipeline_png(drawing: str, photo: np.ndarray, mask: np.ndarray, sprite: np.ndarray, sprite_box: Sequence[int],
-                 sprite_scale: float, skeleton: Mapping[str, Any], plan: creature.Plan, mesh: Mapping[str, Any],
+                 sprite_scale: float, skeleton: Mapping[str, Any], plan: body.Plan, mesh: Mapping[str, Any],
                  skin: Mapping[str, Any], frames: Sequence[np.ndarray], photo_scale: float) -> bytes:
     """PNG bytes of the pipeline figure: seven panels from the photo to the animation.
 
@@ -201,7 +201,7 @@ def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | 
         drawing=str(skeleton.get("drawing", Path(paths["skeleton"]).parent.name)),
         photo=photo, mask=mask_png.read(paths["mask"]), sprite=read_sprite(paths["sprite"]),
         sprite_box=record["sprite_box"], sprite_scale=float(record.get("sprite_scale", 1.0)),
-        skeleton=skeleton, plan=creature.plan_creature(skeleton, physics), mesh=mesh_obj.read(paths["mesh"]),
+        skeleton=skeleton, plan=body.plan_creature(skeleton, physics), mesh=mesh_obj.read(paths["mesh"]),
         skin=skin, frames=read_gif_frames(paths["preview"], frame_count, height_px=200),
         photo_scale=photo_scale)
     write_bytes(output, figure)

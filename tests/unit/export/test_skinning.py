@@ -6,11 +6,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from doodlewalk import creature
 from doodlewalk.export.settings import SkinningSettings, skinning_settings_from
 from doodlewalk.export.skinning import (gaussian_weights, mesh_edges, point_segment_distances, skin_mesh,
                                         walking_distances)
 from support.drawn_characters import grid_mesh
+from support.example_creatures import skeleton_from_points
 
 
 def bone_arrays(skeleton):
@@ -30,7 +30,7 @@ def two_close_legs(gap_px=4):
     left, right = 88.0, 104.0 + gap_px
     points = [(100, 50), (100, 25), (left, 85), (left, 186), (right, 85), (right, 186)]
     edges = [(0, 1), (0, 2), (2, 3), (0, 4), (4, 5)]
-    skeleton = creature.skeleton_from_points("legs", points, edges, 0, [60, 16, 16, 16, 16])
+    skeleton = skeleton_from_points("legs", points, edges, 0, [60, 16, 16, 16, 16])
     return mask, skeleton
 
 

@@ -35,14 +35,14 @@ def read_obj_privately(path: Path) -> dict:
 
 
 def test_the_pipeline_figure_from_small_artifacts(tmp_path):
-    from doodlewalk import creature
+    from doodlewalk.physics import body
 
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
     skeleton = skeleton_json.read(paths["skeleton"])
     photo, scale = pipeline_figure.read_photo(paths["photo"])
     figure = pipeline_figure.pipeline_png(
         "quadruped", photo, mask_png.read(paths["mask"]), pipeline_figure.read_sprite(paths["sprite"]),
-        [0, 0, photo.shape[1], photo.shape[0]], 1.0, skeleton, creature.plan_creature(skeleton),
+        [0, 0, photo.shape[1], photo.shape[0]], 1.0, skeleton, body.plan_creature(skeleton),
         read_obj_privately(paths["mesh"]), glb.read_skin(paths["glb"]),
         examples.read_gif_frames(paths["preview"], 4), scale)
     assert is_png(figure)
@@ -56,10 +56,11 @@ def test_the_pipeline_figure_reads_the_artifacts_files(tmp_path):
 
 
 def test_world_from_pixels_matches_the_creature_plan():
-    from doodlewalk import creature
+    from doodlewalk.physics import body
+    from support.example_creatures import example_skeleton
 
-    skeleton = creature.example_skeleton("stick")
-    plan = creature.plan_creature(skeleton)
+    skeleton = example_skeleton("stick")
+    plan = body.plan_creature(skeleton)
     joints = {j["id"]: (j["x"], j["y"]) for j in skeleton["joints"]}
     start = np.array([joints[b["joints"][0]] for b in skeleton["bones"]])
     end = np.array([joints[b["joints"][1]] for b in skeleton["bones"]])
@@ -70,9 +71,9 @@ def test_world_from_pixels_matches_the_creature_plan():
 
 def test_a_glb_of_another_skeleton_is_an_error_naming_both(tmp_path):
     pytest.importorskip("doodlewalk.formats.mesh_obj", reason="the mesh stage (doodlewalk.formats.mesh_obj) is not merged yet")
-    from doodlewalk import creature
+    from support.example_creatures import example_skeleton
 
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
-    skeleton_json.write(paths["skeleton"], creature.example_skeleton("blob"))
+    skeleton_json.write(paths["skeleton"], example_skeleton("blob"))
     with pytest.raises(ArtifactError, match="another skeleton"):
         pipeline_figure.plot_pipeline(paths, None, tmp_path / "pipeline.png", 4)
