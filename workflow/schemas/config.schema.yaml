@@ -30,7 +30,7 @@ properties:
   extraction:
     type: object
     additionalProperties: false
-    description: Cutting the character out of the photo (scripts/extract_drawing.py).
+    description: Cutting the character out of the photo (doodlewalk.extraction).
     default: {}
     properties:
       working_size:
@@ -192,7 +192,7 @@ properties:
   skeleton:
     type: object
     additionalProperties: false
-    description: Skeletonization of the mask (scripts/skeletonize_drawing.py). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
+    description: Skeletonization of the mask (doodlewalk.skeleton). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
     default: {}
     properties:
       working_size:
@@ -274,7 +274,7 @@ properties:
   mesh:
     type: object
     additionalProperties: false
-    description: Triangulation of the mask into mesh.obj (scripts/triangulate_drawing.py). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
+    description: Triangulation of the mask into mesh.obj (doodlewalk.mesh). Lengths given as fractions are fractions of the character's height (the longer side of its bounding box).
     default: {}
     properties:
       working_size:
@@ -332,7 +332,7 @@ properties:
   physics:
     type: object
     additionalProperties: false
-    description: The creature in Box2D (scripts/doodlewalk/creature.py); the same constants for every joint, as in the paper.
+    description: The creature in Box2D (doodlewalk.physics); the same constants for every joint, as in the paper.
     default: {}
     properties:
       steps_per_second:
@@ -437,7 +437,7 @@ properties:
   evolution:
     type: object
     additionalProperties: false
-    description: Evolving the controller (scripts/evolve_controller.py).
+    description: Evolving the controller (doodlewalk.evolution).
     default: {}
     properties:
       optimizer:
@@ -580,7 +580,7 @@ properties:
   motion:
     type: object
     additionalProperties: false
-    description: Choosing the best seed and cutting its loop (scripts/choose_motion.py).
+    description: Choosing the best seed and cutting its loop (doodlewalk.motion).
     default: {}
     properties:
       fps:
@@ -664,7 +664,7 @@ properties:
   skinning:
     type: object
     additionalProperties: false
-    description: Skin weights of the mesh's vertices (scripts/doodlewalk/export/skinning.py), from the walking distance over the mesh's edges to each bone's drawn region.
+    description: Skin weights of the mesh's vertices (doodlewalk.export.skinning), from the walking distance over the mesh's edges to each bone's drawn region.
     default: {}
     properties:
       sigma_fraction:
@@ -686,7 +686,7 @@ properties:
   export:
     type: object
     additionalProperties: false
-    description: The GLB file (scripts/export_character.py).
+    description: The GLB file (doodlewalk.export).
     default: {}
     properties:
       alpha_mode:
@@ -707,7 +707,7 @@ properties:
   preview:
     type: object
     additionalProperties: false
-    description: The preview GIF and MP4 rendered from each character's GLB (scripts/render_preview.py).
+    description: The preview GIF and MP4 rendered from each character's GLB (doodlewalk.preview).
     default: {}
     properties:
       width_px:
