@@ -12,16 +12,15 @@ import logging
 from typing import Sequence
 
 from doodlewalk.motion.choose import choose_file
-from doodlewalk.motion.settings import MotionSettings
-from doodlewalk.settings_options import add_settings_options, settings_from_options
-from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.settings import MotionSettings, from_section
+from doodlewalk.workflow.cli import add_settings_options, log_to, settings_from_options, stage_entry
 
 log = logging.getLogger("choose_motion")
 
 
 def run(snakemake) -> None:
     """Entry point under Snakemake's ``script:`` directive."""
-    settings = MotionSettings(**dict(snakemake.params.settings))
+    settings = from_section(MotionSettings, snakemake.params.settings)
     log.info("settings: %s", dataclasses.asdict(settings))
     choose_file(snakemake.input.skeleton, list(snakemake.input.genomes), snakemake.output.motion, settings,
                 snakemake.wildcards.drawing)

@@ -10,7 +10,7 @@ import logging
 from pathlib import Path
 
 from doodlewalk.export.gltf import export_character
-from doodlewalk.export.settings import export_settings_from, skinning_settings_from
+from doodlewalk.settings import ExportSettings, SkinningSettings, from_section
 from doodlewalk.formats import glb, mesh_obj, motion_json, skeleton_json
 from doodlewalk.workflow.cli import log_to, stage_entry
 
@@ -23,8 +23,8 @@ def export_files(mesh_path, skeleton_path, motion_path, sprite_path, output_path
     motion = motion_json.read(motion_path)
     mesh = mesh_obj.read(mesh_path)
     data = export_character(
-        mesh, skeleton, motion, Path(sprite_path).read_bytes(), skinning_settings_from(skinning),
-        export_settings_from(export),
+        mesh, skeleton, motion, Path(sprite_path).read_bytes(), from_section(SkinningSettings, skinning),
+        from_section(ExportSettings, export),
         sources={"mesh": str(mesh_path), "motion": str(motion_path), "sprite": str(sprite_path)})
     glb.write(output_path, data)
     LOG.info("%s: %d vertices, %d bones, %d loop frames, %d bytes", output_path, len(mesh["vertices_px"]),

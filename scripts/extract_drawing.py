@@ -9,7 +9,8 @@ import logging
 
 from doodlewalk.extraction.extract import extract, write_outputs
 from doodlewalk.extraction.photo import PhotoError
-from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.errors import RefusedDrawing
+from doodlewalk.settings import ExtractionSettings, from_section
 from doodlewalk.workflow.cli import log_to, stage_entry
 
 log = logging.getLogger("extract_drawing")
@@ -17,7 +18,7 @@ log = logging.getLogger("extract_drawing")
 
 def run(snakemake) -> None:
     """Under Snakemake: mask and sprite, with the config's ``extraction`` settings."""
-    settings = ExtractionSettings.from_config(snakemake.params.settings)
+    settings = from_section(ExtractionSettings, snakemake.params.settings)
     photo = snakemake.input.photo
     result = extract(photo, settings)
     write_outputs(result, snakemake.output.mask, snakemake.output.sprite)

@@ -8,7 +8,7 @@ import argparse
 import logging
 
 from doodlewalk.extraction.extract import find_character
-from doodlewalk.extraction.settings import ExtractionSettings
+from doodlewalk.settings import ExtractionSettings, from_section
 from doodlewalk.formats import character_json
 from doodlewalk.workflow.cli import log_to, stage_entry
 
@@ -17,7 +17,7 @@ log = logging.getLogger("find_character")
 
 def run(snakemake) -> None:
     """Under Snakemake: the photo's record, with the config's ``extraction`` settings."""
-    settings = ExtractionSettings.from_config(snakemake.params.settings)
+    settings = from_section(ExtractionSettings, snakemake.params.settings)
     photo = snakemake.input.photo
     record = find_character(photo, settings)
     character_json.write(snakemake.output.record, record)

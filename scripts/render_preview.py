@@ -12,16 +12,15 @@ import dataclasses
 import logging
 
 from doodlewalk.preview.render import render_preview
-from doodlewalk.preview.settings import PreviewSettings
-from doodlewalk.settings_options import add_settings_options, settings_from_options
-from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.settings import PreviewSettings, from_section
+from doodlewalk.workflow.cli import add_settings_options, log_to, settings_from_options, stage_entry
 
 log = logging.getLogger("render_preview")
 
 
 def run(snakemake) -> None:
     """Entry point under Snakemake's ``script:`` directive."""
-    settings = PreviewSettings(**dict(snakemake.params.settings))
+    settings = from_section(PreviewSettings, snakemake.params.settings)
     log.info("settings: %s", dataclasses.asdict(settings))
     render_preview(snakemake.input.glb, snakemake.output.gif, snakemake.output.mp4, settings)
 

@@ -14,11 +14,10 @@ import cv2
 
 from doodlewalk.formats import character_json, mask_png, skeleton_json
 from doodlewalk.formats.files import write_png
-from doodlewalk.settings_options import add_settings_options, settings_from_options
 from doodlewalk.skeleton.overlay import overlay_image
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings, from_section
 from doodlewalk.skeleton.skeletonize import skeletonize
-from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.workflow.cli import add_settings_options, log_to, settings_from_options, stage_entry
 
 log = logging.getLogger("skeletonize_drawing")
 
@@ -44,7 +43,7 @@ def process(mask_path, sprite_path, extraction_path, out_skeleton, out_overlay, 
 
 def run(snakemake) -> None:
     """Under Snakemake: the rule's mask, sprite and character record to its skeleton and overlay."""
-    settings = SkeletonSettings(**dict(snakemake.params.settings))
+    settings = from_section(SkeletonSettings, snakemake.params.settings)
     log.info("settings: %s", dataclasses.asdict(settings))
     extraction = getattr(snakemake.input, "extraction", None)
     process(snakemake.input.mask, snakemake.input.sprite, extraction or None, snakemake.output.skeleton,

@@ -15,10 +15,9 @@ import cv2
 from doodlewalk.formats import character_json, mask_png, mesh_obj
 from doodlewalk.formats.files import ArtifactError, write_png
 from doodlewalk.mesh.overlay import PICTURE_PNG
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings, from_section
 from doodlewalk.mesh.stage import mesh_character
-from doodlewalk.settings_options import add_settings_options, settings_from_options
-from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.workflow.cli import add_settings_options, log_to, settings_from_options, stage_entry
 
 log = logging.getLogger("triangulate_drawing")
 
@@ -40,7 +39,7 @@ def triangulate_files(mask, character, sprite, out_mesh, out_picture, drawing: s
 
 
 def run(snakemake) -> None:
-    settings = MeshSettings(**dict(snakemake.params.settings))
+    settings = from_section(MeshSettings, snakemake.params.settings)
     log.info("settings: %s", dataclasses.asdict(settings))
     triangulate_files(snakemake.input.mask, snakemake.input.character, snakemake.input.sprite, snakemake.output.mesh,
                       snakemake.output.picture, snakemake.wildcards.drawing, settings)

@@ -28,7 +28,8 @@ import numpy as np
 from doodlewalk.extraction.baselines import baseline_adaptive_floodfill, baseline_gray_gaussian
 from doodlewalk.extraction.extract import extract, write_outputs
 from doodlewalk.extraction.photo import PhotoError, open_photo
-from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.errors import RefusedDrawing
+from doodlewalk.settings import ExtractionSettings
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -27,7 +27,7 @@ import yaml
 from doodlewalk.evolution.evolve import evolve
 from doodlewalk.formats import genome_npz, skeleton_json
 from doodlewalk.motion.choose import choose_file
-from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.settings import MotionSettings
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -38,7 +38,7 @@ from doodlewalk.formats import character_json, mask_png, mesh_obj
 from doodlewalk.formats.files import read_json, write_json, write_png
 from doodlewalk.mesh.overlay import PICTURE_PNG
 from doodlewalk.mesh.quality import mesh_quality
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 from doodlewalk.mesh.stage import mesh_character
 from doodlewalk.mesh.triangulate import triangulate
 

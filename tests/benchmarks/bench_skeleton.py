@@ -31,7 +31,7 @@ import numpy as np
 
 from doodlewalk.formats import mask_png
 from doodlewalk.skeleton.inside import inside_fraction
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 from doodlewalk.skeleton.skeletonize import skeletonize
 
 REPO = Path(__file__).resolve().parents[2]

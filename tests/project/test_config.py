@@ -1,57 +1,52 @@
 """The config schema, the configs and the code agree on every key and default."""
 
-import dataclasses
-
 import jsonschema
 import pytest
 import yaml
 
-from doodlewalk.extraction import settings as extract_drawing
-from doodlewalk.export.settings import ExportSettings, SkinningSettings
-from doodlewalk.mesh.settings import MeshSettings
-from doodlewalk.motion.settings import MotionSettings
-from doodlewalk.physics.settings import DEFAULT_EVOLUTION, DEFAULT_PHYSICS
-from doodlewalk.preview.settings import PreviewSettings
-from doodlewalk.skeleton.settings import SkeletonSettings
-from doodlewalk.study import questionnaire
+from doodlewalk import settings
+from doodlewalk.physics.settings import full_settings
 from doodlewalk.workflow import config_reference
 
 from support import REPO  # noqa: E402
+
 SCHEMA = yaml.safe_load((REPO / "workflow" / "schemas" / "config.schema.yaml").read_text())
 PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+SECTIONS = [key for key, spec in SCHEMA["properties"].items() if spec.get("type") == "object"]
 
 
 def schema_defaults(section):
     return {key: spec["default"] for key, spec in SCHEMA["properties"][section]["properties"].items()}
 
 
-def dataclass_defaults(cls):
-    return {f.name: f.default for f in dataclasses.fields(cls)}
+def test_every_config_section_has_one_settings_class():
+    assert list(settings.SECTIONS) == SECTIONS
 
 
-@pytest.mark.parametrize(
-    "section, code_defaults",
-    [
-        ("extraction", dataclass_defaults(extract_drawing.ExtractionSettings)),
-        ("skeleton", dataclass_defaults(SkeletonSettings)),
-        ("mesh", dataclass_defaults(MeshSettings)),
-        ("physics", DEFAULT_PHYSICS),
-        ("evolution", DEFAULT_EVOLUTION),
-        ("motion", dataclass_defaults(MotionSettings)),
-        ("skinning", dataclass_defaults(SkinningSettings)),
-        ("export", dataclass_defaults(ExportSettings)),
-        ("preview", dataclass_defaults(PreviewSettings)),
-        ("study", questionnaire.DEFAULT_STUDY),
-    ],
-)
-def test_schema_defaults_are_the_code_defaults(section, code_defaults):
-    assert schema_defaults(section) == code_defaults
+@pytest.mark.parametrize("section", SECTIONS)
+def test_schema_defaults_are_the_code_defaults(section):
+    assert schema_defaults(section) == settings.defaults(section)
 
 
-@pytest.mark.parametrize("section", ["extraction", "skeleton", "mesh", "physics", "evolution", "motion", "skinning",
-                                     "export", "preview", "study"])
+@pytest.mark.parametrize("section", SECTIONS)
 def test_the_paper_config_sets_every_key_to_its_default(section):
     assert PAPER[section] == schema_defaults(section)
+
+
+@pytest.mark.parametrize("section", SECTIONS)
+def test_the_paper_config_builds_every_sections_settings(section):
+    built = settings.from_section(settings.SECTIONS[section], PAPER[section])
+    assert built == settings.SECTIONS[section]()
+
+
+@pytest.mark.parametrize("section", SECTIONS)
+def test_an_unknown_key_is_an_error_naming_it(section):
+    with pytest.raises(settings.SettingsError, match=f"unknown {section} setting\\(s\\): no_such_key"):
+        settings.from_section(settings.SECTIONS[section], {"no_such_key": 1})
+
+
+def test_the_physics_reads_the_same_defaults_as_dicts():
+    assert full_settings() == {"physics": settings.defaults("physics"), "evolution": settings.defaults("evolution")}
 
 
 def test_every_key_has_a_description_and_a_default():

@@ -182,7 +182,7 @@ def study_character(name: str, folder: Path, cells_per_side: int = 60, photo: Pa
     side, covering every mask pixel), standing in for mesh.obj; the sprite is the real one.
     """
     from doodlewalk.extraction import extract as extract_drawing
-    from doodlewalk.skeleton.settings import SkeletonSettings
+    from doodlewalk.settings import SkeletonSettings
     from doodlewalk.skeleton.skeletonize import skeletonize
 
     photo = photo or next(STUDY_DRAWINGS.glob(f"{name}.*"))

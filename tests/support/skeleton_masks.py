@@ -11,7 +11,7 @@ import numpy as np
 
 from doodlewalk.formats import skeleton_json
 from doodlewalk.skeleton.inside import inside_fraction
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 
 SETTINGS = SkeletonSettings()
 

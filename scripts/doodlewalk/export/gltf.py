@@ -11,7 +11,7 @@ import pygltflib
 from doodlewalk.export.animation import loop_distance, loop_tracks
 from doodlewalk.export.inputs import check_mesh, check_motion, png_size
 from doodlewalk.export.rest_pose import inverse_bind_matrices, local_rest, pixels_to_world, rest_pose
-from doodlewalk.export.settings import ExportSettings, SkinningSettings
+from doodlewalk.settings import ExportSettings, SkinningSettings
 from doodlewalk.export.skinning import skin_mesh
 from doodlewalk.formats.glb import (ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, FLOAT, UNSIGNED_BYTE, UNSIGNED_INT,
                                     UNSIGNED_SHORT, BinaryChunk, glb_bytes)

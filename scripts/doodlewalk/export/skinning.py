@@ -28,7 +28,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from doodlewalk.export.settings import SkinningSettings
+from doodlewalk.settings import SkinningSettings
 
 
 # Vertices up to this many median edge lengths beyond a bone's region seed its distances

@@ -13,9 +13,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.photo import Photo, PhotoError, open_photo
+from doodlewalk.extraction.photo import Photo, PhotoError, PhotoLimits, open_photo
 from doodlewalk.extraction.segment import segment
-from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.errors import RefusedDrawing
+from doodlewalk.settings import ExtractionSettings
 from doodlewalk.extraction.sprite import (
     check_character_size,
     full_resolution_mask,
@@ -38,7 +39,7 @@ def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: b
     same working copy. Raises PhotoError or RefusedDrawing naming the file.
     """
     name = Path(photo_path).name
-    limits = settings.photo_limits
+    limits = PhotoLimits(max_megapixels=settings.max_megapixels, min_side_px=settings.min_side_px)
     photo: Photo = open_photo(photo_path, limits, max_side=settings.working_size)
     try:
         result = segment(photo.rgb, photo.alpha, settings)

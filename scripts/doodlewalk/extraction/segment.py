@@ -7,7 +7,8 @@ from doodlewalk.extraction.candidates import group_pieces, score_candidates
 from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, fill_enclosed
 from doodlewalk.extraction.ink import background_gaussian, border_bands, hysteresis, ink_strength, working_copy
 from doodlewalk.extraction.morphology import disk
-from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.errors import RefusedDrawing
+from doodlewalk.settings import ExtractionSettings
 
 
 def silhouette_from_alpha(alpha: np.ndarray, working_shape: tuple[int, int]) -> np.ndarray:

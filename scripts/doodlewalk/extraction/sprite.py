@@ -4,7 +4,8 @@ import cv2
 import numpy as np
 
 from doodlewalk.extraction.morphology import disk
-from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.errors import RefusedDrawing
+from doodlewalk.settings import ExtractionSettings
 
 
 def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], margin_px: int = 0) -> np.ndarray:

@@ -8,7 +8,7 @@ from scipy.ndimage import map_coordinates
 from skimage.measure import find_contours
 
 from doodlewalk.mesh.geometry import point_in_ring, signed_area
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 
 # The reduced mask is padded by this many working pixels and blurred by this sigma (working
 # pixels) before tracing: a binary mask's pixel staircase becomes a smooth edge, which the

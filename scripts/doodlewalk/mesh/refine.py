@@ -6,7 +6,7 @@ import numpy as np
 
 from doodlewalk.mesh.geometry import (DEGENERATE_AREA_PX2, GOOD_ANGLE_DEG, boundary_edges, compact, triangle_areas,
                                       triangle_min_angles)
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 
 log = logging.getLogger(__name__)
 

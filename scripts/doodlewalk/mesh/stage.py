@@ -8,7 +8,7 @@ import numpy as np
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.mesh.overlay import draw_mesh
 from doodlewalk.mesh.quality import mesh_quality
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 from doodlewalk.mesh.texture import check_character, texture_coordinates, texture_size
 from doodlewalk.mesh.triangulate import triangulate
 

@@ -8,7 +8,7 @@ import numpy as np
 from doodlewalk.mesh.geometry import DEGENERATE_AREA_PX2, point_in_ring, signed_area, triangle_areas
 from doodlewalk.mesh.outline import trace_outline
 from doodlewalk.mesh.refine import refine
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 from doodlewalk.mesh.simplify import WIDTH_TOLERANCE, simplify_rings
 from doodlewalk.mesh.spacing import space_boundary
 

@@ -11,7 +11,7 @@ import numpy as np
 from doodlewalk.formats import genome_npz, motion_json, skeleton_json
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.motion.seeds import SeedMotion, analyse_seed, choice_reason, rank_seeds, score_formula
-from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.settings import MotionSettings
 
 log = logging.getLogger(__name__)
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from doodlewalk.motion.pose import correlation_features, pose_difference
-from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.settings import MotionSettings
 
 PEAK_SHARE = 0.9  # the period is the shortest lag whose autocorrelation peak reaches this share of the highest
 NEAR_BEST_FRAMES = 0.2  # seam errors within this share of one frame's RMS change of the best count as equally good

@@ -10,7 +10,7 @@ import numpy as np
 
 from doodlewalk.motion.loops import Loop, find_loop, scored_span_loop
 from doodlewalk.motion.pose import pose_consistency, pose_coordinates
-from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.settings import MotionSettings
 from doodlewalk.physics.body import plan_creature
 from doodlewalk.physics.replay import replay as replay_genome
 from doodlewalk.physics.settings import stored_settings

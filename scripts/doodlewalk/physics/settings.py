@@ -7,79 +7,28 @@ settings), so both live here, below the evolution.
 from __future__ import annotations
 
 import json
+from dataclasses import asdict
 from typing import Any, Mapping
 
 import numpy as np
 
-DEFAULT_PHYSICS: dict[str, Any] = {
-    "steps_per_second": 60,
-    "gravity_m_s2": 9.81,
-    "velocity_iterations": 8,
-    "position_iterations": 3,
-    "density_kg_m2": 1.0,
-    "friction": 0.8,
-    "ground_friction": 0.8,
-    "restitution": 0.0,
-    "min_part_m": 0.02,
-    "min_inertia_fraction": 0.1,
-    "self_collision": False,
-    "joint_range_rad": 0.5,
-    "trunk_joint_range_rad": 0.1,
-    "motor_max_speed_rad_s": 3.0,
-    "motor_control": "angle",
-    "angle_gain_per_s": 10.0,
-    "motor_torque": 1.0,
-    "blob_gain": 5.0,
-}
-"""Physics settings (the config's ``physics`` section); see :func:`physics_settings`."""
+from doodlewalk.settings import EvolutionSettings, PhysicsSettings, defaults, from_section
 
-DEFAULT_EVOLUTION: dict[str, Any] = {
-    "optimizer": "GA",
-    "population": 100,
-    "generations": 40,
-    "seconds": 15.0,
-    "control_every": 1,
-    "clock_hz": 1.0,
-    "pose_weight": 0.5,
-    "flip_limit_rad": 0.8,
-    "max_direction_changes_per_s": 10.0,
-    "direction_hysteresis_rad": 0.05,
-    "max_speed_m_s": 10.0,
-    "max_rise_heights": 1.0,
-    "touch_height_fraction": 0.02,
-    "min_stature_fraction": 0.75,
-    "rhythm_floor": 1.0,
-    "touch_every": 4,
-    "check_every": 15,
-    "failure_score": 0.0,
-    "ga_tournament": 3,
-    "ga_elite": 1,
-    "ga_crossover_probability": 0.7,
-    "ga_blx_alpha": 0.1,
-    "ga_mutation_sigma": 0.1,
-    "ga_mutation_probability": None,
-}
-"""Evolution settings (the config's ``evolution`` section); see :func:`evolution_settings`."""
+DEFAULT_PHYSICS: dict[str, Any] = defaults("physics")
+"""Physics settings (the config's ``physics`` section, :class:`doodlewalk.settings.PhysicsSettings`)."""
 
-
-def _fill(defaults: Mapping[str, Any], given: Mapping[str, Any] | None, section: str) -> dict[str, Any]:
-    given = dict(given or {})
-    unknown = sorted(set(given) - set(defaults))
-    if unknown:
-        raise KeyError(f"unknown {section} setting(s): {', '.join(unknown)}")
-    merged = dict(defaults)
-    merged.update(given)
-    return merged
+DEFAULT_EVOLUTION: dict[str, Any] = defaults("evolution")
+"""Evolution settings (the config's ``evolution`` section, :class:`doodlewalk.settings.EvolutionSettings`)."""
 
 
 def physics_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The ``physics`` settings with defaults filled in; an unknown key raises KeyError naming it."""
-    return _fill(DEFAULT_PHYSICS, given, "physics")
+    """The ``physics`` settings with defaults filled in; an unknown key raises SettingsError naming it."""
+    return asdict(from_section(PhysicsSettings, given))
 
 
 def evolution_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The ``evolution`` settings with defaults filled in; an unknown key raises KeyError naming it."""
-    return _fill(DEFAULT_EVOLUTION, given, "evolution")
+    """The ``evolution`` settings with defaults filled in; an unknown key raises SettingsError naming it."""
+    return asdict(from_section(EvolutionSettings, given))
 
 
 # Settings added after genomes were first written, with the values that give the behaviour from

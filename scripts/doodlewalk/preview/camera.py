@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.settings import PreviewSettings
 
 
 @dataclass(frozen=True)

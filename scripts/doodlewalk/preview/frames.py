@@ -11,7 +11,7 @@ import numpy as np
 from doodlewalk.preview.camera import Camera, frame_camera, ground_spacing_m
 from doodlewalk.preview.raster import draw_character, draw_ground, page_colours, prepare_texture
 from doodlewalk.preview.scene import SkinnedCharacter, draw_order, node_globals, skin_vertices
-from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.settings import PreviewSettings
 
 
 def frames_per_loop(period_s: float, fps: int) -> int:

@@ -13,7 +13,7 @@ import numpy as np
 
 from doodlewalk.preview.camera import Camera
 from doodlewalk.preview.scene import SkinnedCharacter
-from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.settings import PreviewSettings
 
 # OpenCV's fixed-point polygon coordinates: 4 fractional bits.
 SUBPIXEL_BITS = 4

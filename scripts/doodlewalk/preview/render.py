@@ -9,7 +9,7 @@ from doodlewalk.preview.encode import encode_gif, write_mp4
 from doodlewalk.preview.frames import mp4_loops, render_frames
 from doodlewalk.preview.gltf_scene import read_character
 from doodlewalk.preview.raster import page_colours
-from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.settings import PreviewSettings
 
 log = logging.getLogger(__name__)
 

@@ -7,7 +7,7 @@ import numpy as np
 
 from doodlewalk.formats import skeleton_json
 from doodlewalk.skeleton import body_parts
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 
 
 def pixels_per_metre(mask: np.ndarray, settings: SkeletonSettings) -> float:

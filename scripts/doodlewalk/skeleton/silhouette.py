@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 
 log = logging.getLogger(__name__)
 

@@ -18,7 +18,7 @@ from doodlewalk.skeleton.cycles import cut_cycles, largest_tree
 from doodlewalk.skeleton.document import skeleton_document
 from doodlewalk.skeleton.graph import dedupe, path_length
 from doodlewalk.skeleton.inside import Ridge, inside_fraction, snap_inside, tip_inside
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 from doodlewalk.skeleton.silhouette import BRIDGE_GAP, join_parts, working_mask
 from doodlewalk.skeleton.spurs import prune_spurs
 from doodlewalk.skeleton.thinning import pixel_graph

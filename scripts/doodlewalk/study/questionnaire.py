@@ -22,8 +22,6 @@ from doodlewalk.formats.files import ArtifactError, read_json
 RESPONSES_FORMAT = "doodlewalk.responses/1"
 
 # The config's ``study`` section (workflow/schemas/config.schema.yaml), with its defaults.
-DEFAULT_STUDY = {"responses": "study/responses", "pipeline_drawing": "03_quadruped_marker", "strip_frames": 6}
-
 SATISFACTION = ("Very satisfied", "Satisfied", "Neutral", "Dissatisfied", "Very dissatisfied")
 AGREEMENT = ("Strongly agree", "Agree", "Neutral", "Disagree", "Strongly disagree")
 

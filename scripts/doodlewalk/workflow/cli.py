@@ -3,11 +3,14 @@
 A stage script ``scripts/<rule>.py`` defines ``run(snakemake)`` (the rule's inputs, outputs,
 params and log) and ``main(argv)`` (the same stage on files named on the command line), then ends
 with ``stage_entry(globals(), run, main)``. Both paths log in one format: to the rule's log file
-under Snakemake, to stderr (or ``--log``) from the command line.
+under Snakemake, to stderr (or ``--log``) from the command line. A stage's settings dataclass
+becomes command-line options (``--min-area 0.0005``) with :func:`add_settings_options`.
 """
 
 from __future__ import annotations
 
+import argparse
+import dataclasses
 import logging
 import sys
 from typing import Any, Callable, Mapping, Sequence
@@ -29,3 +32,19 @@ def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
         run(snakemake)
     elif script_globals.get("__name__") == "__main__":
         sys.exit(main(sys.argv[1:]) or 0)
+
+def add_settings_options(parser: argparse.ArgumentParser, settings_class: type) -> None:
+    """One option per field of ``settings_class``, typed and defaulted by the field's default.
+
+    A field whose default is None (``motion.seconds``: "take it from elsewhere") takes a number.
+    """
+    defaults = settings_class()
+    for field in dataclasses.fields(settings_class):
+        default = getattr(defaults, field.name)
+        kind = float if default is None else type(default)
+        parser.add_argument("--" + field.name.replace("_", "-"), type=kind, default=default, help=f"default {default}")
+
+
+def settings_from_options(args: argparse.Namespace, settings_class: type):
+    """The ``settings_class`` instance the parsed options describe."""
+    return settings_class(**{field.name: getattr(args, field.name) for field in dataclasses.fields(settings_class)})

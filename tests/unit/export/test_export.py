@@ -11,7 +11,7 @@ import pytest
 from doodlewalk.export.animation import loop_tracks
 from doodlewalk.export.gltf import export_character
 from doodlewalk.export.rest_pose import rest_pose
-from doodlewalk.export.settings import ExportSettings, export_settings_from
+from doodlewalk.settings import ExportSettings, from_section
 from doodlewalk.formats import glb
 from doodlewalk.formats.files import ArtifactError
 from support import REPO
@@ -193,7 +193,7 @@ def test_bad_inputs_are_refused_naming_the_file(character):
     with pytest.raises(ArtifactError, match="sprite.png: not a PNG"):
         export_character(character["mesh"], character["skeleton"], character["motion"], b"GIF89a....")
     with pytest.raises(ValueError, match="alpha_mode"):
-        export_settings_from({"alpha_mode": "OPAQUE"})
+        from_section(ExportSettings, {"alpha_mode": "OPAQUE"})
 
 
 def test_blend_mode_and_lit_material_are_options(character):

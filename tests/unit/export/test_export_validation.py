@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 
 from doodlewalk.export.gltf import export_character
-from doodlewalk.export.settings import ExportSettings
+from doodlewalk.settings import ExportSettings
 from support.drawn_characters import mesh_document, motion_document, stick_character, study_character
 
 from support import REPO  # noqa: E402

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from doodlewalk.export.settings import SkinningSettings, skinning_settings_from
+from doodlewalk.settings import SkinningSettings, from_section
 from doodlewalk.export.skinning import (gaussian_weights, mesh_edges, point_segment_distances, skin_mesh,
                                         walking_distances)
 from support.drawn_characters import grid_mesh
@@ -116,11 +116,11 @@ def test_a_thin_bone_with_no_vertex_in_its_region_still_gets_its_nearest_vertice
 
 
 def test_settings_are_checked():
-    assert skinning_settings_from(None) == SkinningSettings()
-    with pytest.raises(ValueError, match="unknown skinning settings: sigma"):
-        skinning_settings_from({"sigma": 1.0})
+    assert from_section(SkinningSettings, None) == SkinningSettings()
+    with pytest.raises(ValueError, match=r"unknown skinning setting\(s\): sigma"):
+        from_section(SkinningSettings, {"sigma": 1.0})
     with pytest.raises(ValueError, match="max_influences"):
-        skinning_settings_from({"max_influences": 5})
+        from_section(SkinningSettings, {"max_influences": 5})
 
 
 def test_mesh_edges_are_unique_and_undirected():

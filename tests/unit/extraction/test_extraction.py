@@ -12,7 +12,8 @@ from PIL import Image
 
 from doodlewalk.extraction.baselines import baseline_gray_gaussian
 from doodlewalk.extraction.extract import extract, find_character, write_outputs
-from doodlewalk.extraction.settings import ExtractionSettings, RefusedDrawing
+from doodlewalk.extraction.errors import RefusedDrawing
+from doodlewalk.settings import ExtractionSettings
 from doodlewalk.extraction.sprite import make_sprite
 from doodlewalk.formats import character_json, mask_png
 from support import REPO, bad_inputs

@@ -12,7 +12,7 @@ import pytest
 from doodlewalk.formats import character_json, mask_png, mesh_obj
 from doodlewalk.formats.files import ArtifactError, write_json
 from doodlewalk.mesh.geometry import triangle_areas
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 from doodlewalk.mesh.stage import mesh_character
 from doodlewalk.mesh.texture import check_character, texture_coordinates, texture_size
 from doodlewalk.mesh.triangulate import triangulate

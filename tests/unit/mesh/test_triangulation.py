@@ -14,7 +14,7 @@ from doodlewalk.mesh.geometry import boundary_edges, triangle_areas, triangle_mi
 from doodlewalk.mesh.outline import trace_outline
 from doodlewalk.mesh.quality import mesh_quality, rasterize_mesh
 from doodlewalk.mesh.refine import delaunay_flips, non_delaunay_edges, smooth_interior
-from doodlewalk.mesh.settings import MeshSettings
+from doodlewalk.settings import MeshSettings
 from doodlewalk.mesh.triangulate import triangulate
 from support import REPO
 from support.mask_shapes import creature, disc, ring, star

@@ -19,7 +19,7 @@ from doodlewalk.motion.choose import choose_file
 from doodlewalk.motion.loops import Loop, autocorrelation, find_loop
 from doodlewalk.motion.pose import pose_difference
 from doodlewalk.motion.seeds import SeedMotion, analyse_seed, check_fps, choice_reason, rank_seeds, score_formula, seed_score
-from doodlewalk.motion.settings import MotionSettings
+from doodlewalk.settings import MotionSettings
 from doodlewalk.physics.body import plan_creature
 from doodlewalk.physics.controller import network_layout
 from doodlewalk.physics.replay import replay as replay_genome

@@ -17,7 +17,7 @@ import pytest
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.preview.gallery import build_gallery
 from doodlewalk.preview.render import render_preview
-from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.settings import PreviewSettings
 from support import skinned_strip as strip
 
 ACCEPTED = ["02_person_marker", "zoe_s_cat"]

@@ -18,7 +18,7 @@ from doodlewalk.preview.gltf_scene import read_character
 from doodlewalk.preview.raster import barycentric_affines, page_colours, parse_colour
 from doodlewalk.preview.render import render_preview
 from doodlewalk.preview.scene import draw_order, node_globals, skin_vertices
-from doodlewalk.preview.settings import PreviewSettings
+from doodlewalk.settings import PreviewSettings
 from support import skinned_strip as strip
 
 SMALL = PreviewSettings(width_px=240, height_px=180)

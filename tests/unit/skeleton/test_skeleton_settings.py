@@ -2,7 +2,7 @@
 
 import pytest
 
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 
 
 def test_settings_from_a_config_dict():

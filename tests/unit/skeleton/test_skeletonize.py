@@ -11,7 +11,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings as hsettings, strategies as st
 
 from doodlewalk.formats import mask_png, skeleton_json
-from doodlewalk.skeleton.settings import SkeletonSettings
+from doodlewalk.settings import SkeletonSettings
 from doodlewalk.skeleton.skeletonize import skeletonize
 
 from support import REPO

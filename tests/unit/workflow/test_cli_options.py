@@ -3,7 +3,7 @@
 import argparse
 import dataclasses
 
-from doodlewalk.settings_options import add_settings_options, settings_from_options
+from doodlewalk.workflow.cli import add_settings_options, settings_from_options
 
 
 @dataclasses.dataclass
