@@ -1,4 +1,4 @@
-# The smallest configuration, for CI and the end-to-end test (tests/test_workflow.py):
+# The smallest configuration, for CI and the end-to-end test (tests/workflow/test_workflow.py):
 # two drawings, one seed, a tiny evolution. Keys not set here take the paper's
 # settings from config/config.yaml.
 drawings: study/drawings

@@ -9,7 +9,7 @@ description: >
   pixel (x_px, y_px) of the mask / skeleton frame. Frame 0 is the pose as drawn, standing on
   the ground. A bone's proximal joint in frame f is positions_m[f][b] - 0.5 * length_m[b] *
   (cos a, sin a), a = angles_rad[f][b], length_m = skeleton.bones[b].length / pixels_per_metre.
-  Array shapes (F frames, B bones) are checked by doodlewalk.artifacts.check_motion.
+  Array shapes (F frames, B bones) are checked by doodlewalk.formats.motion_json.check.
 type: object
 additionalProperties: false
 required: [format, drawing, chosen_seed, choice, seeds, fps, bones, time_s, positions_m, angles_rad, loop,
