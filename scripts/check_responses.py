@@ -14,6 +14,7 @@ from typing import Sequence
 
 from doodlewalk.study import responses
 from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.workflow.drawings import drawing_names
 
 
 def run(snakemake) -> None:
@@ -32,7 +33,7 @@ def main(argv: Sequence[str]) -> None:
     parser.add_argument("exports", nargs="+")
     args = parser.parse_args(argv)
     log_to(None)
-    responses.check_responses_files(args.exports, responses.drawing_names(args.drawings), args.output)
+    responses.check_responses_files(args.exports, drawing_names(args.drawings), args.output)
 
 
 stage_entry(globals(), run, main)

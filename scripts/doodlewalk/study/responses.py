@@ -22,8 +22,6 @@ import jsonschema
 from doodlewalk.formats.files import ArtifactError, schema, write_json
 from doodlewalk.study.questionnaire import (COLUMNS, COMMENTS, DRAWING, LIKERT_KEYS, PARTICIPANT, QUESTIONS,
                                             REQUIRED_COLUMNS, RESPONSES_FORMAT, TIMESTAMP, split_emotions)
-from doodlewalk.workflow.drawings import find_drawings
-
 log = logging.getLogger(__name__)
 
 
@@ -131,12 +129,6 @@ def check_responses(paths: Sequence[str | Path], drawings: Iterable[str]) -> dic
         "responses": responses,
         "problems": problems,
     }
-
-
-def drawing_names(folder: str | Path) -> list[str]:
-    """Every drawing's name in the drawings folder (``select`` does not matter: a response may be about any)."""
-    found, _ = find_drawings(folder, [])
-    return sorted(found)
 
 
 def check_responses_files(paths: Sequence[str | Path], drawings: Iterable[str], output: str | Path) -> dict:

@@ -82,3 +82,9 @@ def find_drawings(
             raise DrawingsError(f"config 'select' names drawings not in {folder}: {', '.join(missing)}")
         found = {name: found[name] for name in select}
     return dict(sorted(found.items())), skipped
+
+
+def drawing_names(folder: str | Path) -> list[str]:
+    """Every drawing's name in the drawings folder (``select`` does not matter: a response may be about any)."""
+    found, _ = find_drawings(folder, [])
+    return sorted(found)

@@ -1,6 +1,6 @@
 """study/make_responses.py, the generator of the reconstructed questionnaire export, still gives the shipped bytes."""
 
-from doodlewalk.study.responses import drawing_names
+from doodlewalk.workflow.drawings import drawing_names
 from support import REPO
 from support.study_artifacts import study_generator
 

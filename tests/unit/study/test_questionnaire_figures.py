@@ -6,7 +6,8 @@ import pytest
 from doodlewalk.formats.files import write_json
 from doodlewalk.study import emotions, likert
 from doodlewalk.study.questionnaire import EMOTION_VALENCE
-from doodlewalk.study.responses import check_responses, drawing_names
+from doodlewalk.study.responses import check_responses
+from doodlewalk.workflow.drawings import drawing_names
 from support import REPO
 from support.study_artifacts import is_png
 

@@ -9,7 +9,8 @@ import yaml
 from doodlewalk.formats.files import schema
 from doodlewalk.study.questionnaire import (AGREEMENT, COLUMNS, COMMENTS, LIKERT_KEYS, QUESTIONS, REQUIRED_COLUMNS,
                                             SATISFACTION, read_responses)
-from doodlewalk.study.responses import check_responses, check_responses_files, drawing_names
+from doodlewalk.study.responses import check_responses, check_responses_files
+from doodlewalk.workflow.drawings import drawing_names
 from support import REPO
 
 SHIPPED = sorted((REPO / "study" / "responses").glob("*.csv"))

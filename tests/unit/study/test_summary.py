@@ -7,7 +7,8 @@ import pytest
 
 from doodlewalk.formats.files import ArtifactError, write_json
 from doodlewalk.study import emotions, examples, likert, summary
-from doodlewalk.study.responses import check_responses, drawing_names
+from doodlewalk.study.responses import check_responses
+from doodlewalk.workflow.drawings import drawing_names
 from support import REPO
 from support.study_artifacts import is_png, responses_with
 
