@@ -11,7 +11,7 @@ from doodlewalk.extraction.extract import extract, write_outputs
 from doodlewalk.extraction.photo import PhotoError
 from doodlewalk.extraction.errors import RefusedDrawing
 from doodlewalk.settings import ExtractionSettings, from_section
-from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.workflow.cli import add_settings_options, log_to, settings_from_options, stage_entry
 
 log = logging.getLogger("extract_drawing")
 
@@ -32,10 +32,12 @@ def main(argv) -> int:
     parser.add_argument("--mask", required=True)
     parser.add_argument("--sprite", required=True)
     parser.add_argument("--log", help="log file (default: stderr)")
+    add_settings_options(parser, ExtractionSettings)
     args = parser.parse_args(argv)
     log_to(args.log)
+    settings = settings_from_options(args, ExtractionSettings)
     try:
-        result = extract(args.photo, ExtractionSettings())
+        result = extract(args.photo, settings)
     except (PhotoError, RefusedDrawing) as error:
         log.error("%s", error)
         return 1

@@ -10,7 +10,7 @@ import logging
 from doodlewalk.extraction.extract import find_character
 from doodlewalk.settings import ExtractionSettings, from_section
 from doodlewalk.formats import character_json
-from doodlewalk.workflow.cli import log_to, stage_entry
+from doodlewalk.workflow.cli import add_settings_options, log_to, settings_from_options, stage_entry
 
 log = logging.getLogger("find_character")
 
@@ -30,9 +30,11 @@ def main(argv) -> int:
     parser.add_argument("photo")
     parser.add_argument("--record", required=True, help="write the character.json record (accepted or refused)")
     parser.add_argument("--log", help="log file (default: stderr)")
+    add_settings_options(parser, ExtractionSettings)
     args = parser.parse_args(argv)
     log_to(args.log)
-    record = find_character(args.photo, ExtractionSettings())
+    settings = settings_from_options(args, ExtractionSettings)
+    record = find_character(args.photo, settings)
     character_json.write(args.record, record)
     return 0 if record["status"] == "accepted" else 1
 

@@ -55,7 +55,7 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--mask", required=True, help="silhouette PNG (0 / 255)")
     parser.add_argument("--sprite", help="RGBA crop of the photo for the overlay (default: the mask)")
-    parser.add_argument("--extraction", help='JSON with "sprite_box": [x0, y0, x1, y1] in mask pixels')
+    parser.add_argument("--character", "--extraction", dest="extraction", help='character.json, whose "sprite_box" [x0, y0, x1, y1] places the sprite on the mask')
     parser.add_argument("--out-skeleton", required=True)
     parser.add_argument("--out-overlay", required=True)
     parser.add_argument("--drawing", required=True, help="the drawing's name")
