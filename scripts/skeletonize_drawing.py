@@ -10,9 +10,8 @@ import dataclasses
 import logging
 import time
 
-import cv2
 
-from doodlewalk.formats import character_json, mask_png, skeleton_json
+from doodlewalk.formats import character_json, mask_png, skeleton_json, sprite_png
 from doodlewalk.formats.files import write_png
 from doodlewalk.skeleton.overlay import overlay_image
 from doodlewalk.settings import SkeletonSettings, from_section
@@ -33,9 +32,7 @@ def process(mask_path, sprite_path, extraction_path, out_skeleton, out_overlay, 
     log.info("%s: %d joints, %d bones, %d tips, root bone %d, %.0f ms", drawing, len(skeleton["joints"]),
              len(skeleton["bones"]), tips, skeleton["root_bone"], 1000 * (time.perf_counter() - start))
     skeleton_json.write(out_skeleton, skeleton)
-    sprite = None if sprite_path is None else cv2.imread(str(sprite_path), cv2.IMREAD_UNCHANGED)
-    if sprite_path is not None and sprite is None:
-        raise ValueError(f"{sprite_path}: not a readable image")
+    sprite = None if sprite_path is None else sprite_png.read(sprite_path, order="BGRA")
     box = None if extraction_path is None else character_json.read(extraction_path).get("sprite_box")
     write_png(out_overlay, overlay_image(mask, skeleton, sprite, box))
     return skeleton

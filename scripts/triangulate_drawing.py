@@ -10,10 +10,9 @@ import argparse
 import dataclasses
 import logging
 
-import cv2
 
-from doodlewalk.formats import character_json, mask_png, mesh_obj
-from doodlewalk.formats.files import ArtifactError, write_png
+from doodlewalk.formats import character_json, mask_png, mesh_obj, sprite_png
+from doodlewalk.formats.files import write_png
 from doodlewalk.mesh.overlay import PICTURE_PNG
 from doodlewalk.settings import MeshSettings, from_section
 from doodlewalk.mesh.stage import mesh_character
@@ -24,10 +23,7 @@ log = logging.getLogger("triangulate_drawing")
 
 def read_sprite(path):
     """sprite.png as (H, W, 4) BGRA, or None without a path."""
-    image = None if path is None else cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if path is not None and (image is None or image.ndim != 3 or image.shape[2] != 4):
-        raise ArtifactError(f"{path}: not an RGBA sprite PNG")
-    return image
+    return None if path is None else sprite_png.read(path, order="BGRA")
 
 
 def triangulate_files(mask, character, sprite, out_mesh, out_picture, drawing: str, settings: MeshSettings) -> None:

@@ -10,7 +10,6 @@ import math
 from dataclasses import asdict
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from doodlewalk.extraction.photo import Photo, PhotoError, PhotoLimits, open_photo
@@ -24,8 +23,7 @@ from doodlewalk.extraction.sprite import (
     sprite_box,
     sprite_scale,
 )
-from doodlewalk.formats import mask_png
-from doodlewalk.formats.files import write_photo_png
+from doodlewalk.formats import mask_png, sprite_png
 
 log = logging.getLogger(__name__)
 
@@ -105,8 +103,7 @@ def refusal_record(photo_path: str | Path, reason: str, settings: ExtractionSett
 def write_outputs(result: dict, mask_path, sprite_path) -> None:
     """Write mask.png and sprite.png atomically."""
     mask_png.write(mask_path, result["mask"])
-    sprite = result["sprite"]
-    write_photo_png(sprite_path, cv2.cvtColor(sprite, cv2.COLOR_RGBA2BGRA))
+    sprite_png.write(sprite_path, result["sprite"])
 
 
 def find_character(photo_path, settings: ExtractionSettings) -> dict:

@@ -19,7 +19,7 @@ import numpy as np
 from PIL import Image, ImageOps
 
 from doodlewalk.physics import body
-from doodlewalk.formats import character_json, glb, mask_png, mesh_obj, skeleton_json
+from doodlewalk.formats import character_json, glb, mask_png, mesh_obj, skeleton_json, sprite_png
 from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
 from doodlewalk.study.examples import film_strip, read_gif_frames
 from doodlewalk.study.plotting import pyplot
@@ -168,12 +168,6 @@ def read_photo(path: str | Path, max_side: int = 900) -> tuple[np.ndarray, float
     return np.asarray(shown), scale
 
 
-def read_sprite(path: str | Path) -> np.ndarray:
-    """sprite.png as RGBA uint8 (row 0 at the top)."""
-    with Image.open(path) as image:
-        return np.asarray(image.convert("RGBA"))
-
-
 def pipeline_paths(folder: str | Path, photo: str | Path) -> dict[str, Path | str]:
     """The artifacts of the pipeline figure in one drawing's results folder (``results/{drawing}``), by key."""
     folder = Path(folder)
@@ -199,7 +193,7 @@ def plot_pipeline(paths: Mapping[str, str | Path], physics: Mapping[str, Any] | 
     photo, photo_scale = read_photo(paths["photo"])
     figure = pipeline_png(
         drawing=str(skeleton.get("drawing", Path(paths["skeleton"]).parent.name)),
-        photo=photo, mask=mask_png.read(paths["mask"]), sprite=read_sprite(paths["sprite"]),
+        photo=photo, mask=mask_png.read(paths["mask"]), sprite=sprite_png.read(paths["sprite"]),
         sprite_box=record["sprite_box"], sprite_scale=float(record.get("sprite_scale", 1.0)),
         skeleton=skeleton, plan=body.plan_creature(skeleton, physics), mesh=mesh_obj.read(paths["mesh"]),
         skin=skin, frames=read_gif_frames(paths["preview"], frame_count, height_px=200),

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from doodlewalk.formats import glb, mask_png, skeleton_json
+from doodlewalk.formats import glb, mask_png, skeleton_json, sprite_png
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.study import examples, pipeline_figure
 from support import study_artifacts
@@ -41,7 +41,7 @@ def test_the_pipeline_figure_from_small_artifacts(tmp_path):
     skeleton = skeleton_json.read(paths["skeleton"])
     photo, scale = pipeline_figure.read_photo(paths["photo"])
     figure = pipeline_figure.pipeline_png(
-        "quadruped", photo, mask_png.read(paths["mask"]), pipeline_figure.read_sprite(paths["sprite"]),
+        "quadruped", photo, mask_png.read(paths["mask"]), sprite_png.read(paths["sprite"]),
         [0, 0, photo.shape[1], photo.shape[0]], 1.0, skeleton, body.plan_creature(skeleton),
         read_obj_privately(paths["mesh"]), glb.read_skin(paths["glb"]),
         examples.read_gif_frames(paths["preview"], 4), scale)
