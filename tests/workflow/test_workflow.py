@@ -160,14 +160,22 @@ def test_the_study_figures_tables_and_report_are_built(small_run):
     assert "session.csv:4:" in (study / "percentages.md").read_text()
     timings = (study / "timings.csv").read_text()
     assert "extraction + skeleton" in timings and "physics (evolution)" in timings
+    # The report holds every figure and table: Snakemake says "Adding <file>" for each one it embeds
+    # (the page's text alone would not do: the rules' code listed in it names the files too).
+    report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
+    assert report.returncode == 0, report.stderr[-3000:]
+    for name in [*figures, "percentages.csv", "timings.csv"]:
+        assert f"Adding {name} (" in report.stderr, f"the report lacks {name}"
     # A photo added since the run (its extraction, a checkpoint, is pending) must not hide the study's
     # figures from the report (regression: they were all in one input function with the drawings' ones).
+    # The fitness curves and the pipeline figure depend on which drawings are accepted, so they wait
+    # for the pending checkpoint; every other figure and table stays.
     shutil.copy(REPO / "study" / "drawings" / "05_bird_pencil.jpg", work / "drawings" / "05_bird_pencil.jpg")
     report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
     assert report.returncode == 0, report.stderr[-3000:]
-    html = (work / "results" / "report.html").read_text(errors="replace")
-    for name in [*figures, "percentages.csv", "timings.csv"]:
-        assert name in html, f"the report lacks {name}"
+    drawing_independent = [name for name in figures if name not in ("fitness_curves.png", "pipeline.png")]
+    for name in [*drawing_independent, "percentages.csv", "timings.csv"]:
+        assert f"Adding {name} (" in report.stderr, f"the report lacks {name}"
 
 
 def test_the_example_figures_are_built_once_their_stages_exist(tmp_path):
