@@ -1,7 +1,7 @@
 """Test inputs for skinning and export, made here: a mesh from a mask, a motion from a replay.
 
 The mesh stage (mesh.obj) and the motion choice (motion.json) are written by other stages;
-these helpers make inputs in the same formats (CONTRACTS.md) so the export can be tested on
+these helpers make inputs in the same formats (doodlewalk.formats) so the export can be tested on
 its own: a grid triangulation of a mask (each grid cell the mask covers becomes two
 triangles), written and read as ``doodlewalk.mesh/1`` OBJ text, and a ``doodlewalk.motion/1``
 document from :func:`doodlewalk.physics.replay.replay` of a random genome.
@@ -64,7 +64,7 @@ def mesh_document(mask: np.ndarray, sprite_box, sprite_scale: float, sprite_size
 
 
 def write_obj(path: Path, mesh: dict) -> None:
-    """Write a mesh dict as ``doodlewalk.mesh/1`` OBJ text (CONTRACTS.md)."""
+    """Write a mesh dict as ``doodlewalk.mesh/1`` OBJ text (doodlewalk.formats.mesh_obj)."""
     v, uv, t = mesh["vertices_px"], mesh["uv"], mesh["triangles"]
     lines = ["# doodlewalk.mesh/1", f"# drawing {mesh['drawing']}",
              f"# texture sprite.png {mesh['texture_size'][0]} {mesh['texture_size'][1]}",

@@ -1,4 +1,4 @@
-"""Small artifacts, made the way CONTRACTS.md describes them, for testing the study's figures.
+"""Small artifacts, made in the artifacts' formats (doodlewalk.formats), for testing the study's figures.
 
 The mesh, GLB and preview stages are other helpers' work; these builders write tiny files in
 their formats (mesh.obj ``doodlewalk.mesh/1``, a glTF 2.0 binary with one skinned mesh and joints

@@ -22,7 +22,7 @@ def _rounded(array: np.ndarray, digits: int = 6) -> list:
 
 
 def motion_document(drawing: str, seeds: Sequence[SeedMotion], settings: MotionSettings) -> dict[str, Any]:
-    """The ``doodlewalk.motion/1`` document of a drawing's seeds (see CONTRACTS.md)."""
+    """The ``doodlewalk.motion/1`` document of a drawing's seeds (see :mod:`doodlewalk.formats.motion_json`)."""
     if not seeds:
         raise ValueError(f"{drawing}: no genomes to choose from")
     ranked = rank_seeds(list(seeds), settings)

@@ -41,7 +41,7 @@ This stage turns the workflow's artifacts into the same tables and figures, in
   (the creature plan's parts from :func:`doodlewalk.physics.body.plan_creature`), mesh over the sprite,
   skinning weights (the GLB's ``JOINTS_0`` / ``WEIGHTS_0``: each vertex coloured by its bones'
   colours, blended by weight) and frames of the animation. Frames follow the artifact contracts
-  (CONTRACTS.md): the pixel frame of the photo and mask (x right, y down), and the world frame of
+  (workflow/README.md, "Per-drawing artifacts"): the pixel frame of the photo and mask (x right, y down), and the world frame of
   the GLB and the physics body (metres, y up).
 
 Departures from the paper:

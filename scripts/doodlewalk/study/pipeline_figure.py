@@ -6,7 +6,7 @@ creature plan's parts from :func:`doodlewalk.physics.body.plan_creature`), mesh 
 skinning weights (the GLB's ``JOINTS_0`` / ``WEIGHTS_0``: each vertex coloured by its bones'
 colours, blended by weight) and frames of the animation.
 
-Frames follow the artifact contracts (CONTRACTS.md): the pixel frame of the photo and mask
+Frames follow the artifacts' formats (doodlewalk.formats): the pixel frame of the photo and mask
 (x right, y down), and the world frame of the GLB and the physics body (metres, y up).
 """
 
@@ -47,7 +47,7 @@ def bone_colours(n: int) -> np.ndarray:
 
 
 def world_from_pixels(points_px: np.ndarray, origin_px: Sequence[float], ppm: float) -> np.ndarray:
-    """Pixel-frame points (x right, y down) in the world frame (metres, y up), as in CONTRACTS.md."""
+    """Pixel-frame points (x right, y down) in the world frame (metres, y up), as in doodlewalk.formats.skeleton_json and motion_json."""
     points_px = np.asarray(points_px, dtype=float)
     return np.stack([(points_px[:, 0] - origin_px[0]) / ppm, (origin_px[1] - points_px[:, 1]) / ppm], axis=1)
 
