@@ -14,6 +14,7 @@ import yaml
 from PIL import Image
 
 from doodlewalk.formats import mask_png, mesh_obj, motion_json, skeleton_json
+from doodlewalk.workflow.drawings import drawing_name
 
 from support import REPO  # noqa: E402
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
@@ -161,7 +162,12 @@ def test_the_study_figures_tables_and_report_are_built(small_run):
     timings = (study / "timings.csv").read_text()
     assert "extraction + skeleton" in timings and "physics (evolution)" in timings
     # The report holds every figure and table: Snakemake says "Adding <file>" for each one it embeds
-    # (the page's text alone would not do: the rules' code listed in it names the files too).
+    # (the page's text alone would not do: the rules' code listed in it names the files too). First
+    # with every photo's checkpoint done: a photo another test added since the run is taken out.
+    found = {p.parent.name for p in (work / "results").glob("*/character.json")}
+    for photo in (work / "drawings").iterdir():
+        if drawing_name(photo.name) not in found:
+            photo.unlink()
     report = snakemake(work, "--configfile", str(work / "config.yaml"), "--report", "results/report.html")
     assert report.returncode == 0, report.stderr[-3000:]
     for name in [*figures, "percentages.csv", "timings.csv"]:
