@@ -4,7 +4,7 @@
 #   make demo        a small configuration that finishes in a few minutes
 #   make animate DRAWINGS=path   the characters of your own folder of photos (no study)
 #   make test        formatting, lint, dry-run and the test suite
-#   make test-fast   the unit tests only (the inner loop, under two minutes)
+#   make test-fast   the unit tests on both cores (the inner loop, under two minutes)
 #   make report      results/report.html: the study's figures and tables, captioned
 #   make measure     make reproduce under /usr/bin/time -v (wall time, largest process's peak memory)
 #   make reference   copy the study's figures and tables of a finished run into study/reference/
@@ -70,7 +70,7 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -q -m "not slow" tests/unit tests/project
+	$(BIN)/python -m pytest -q -m "not slow" -n 2 --dist loadfile tests/unit tests/project
 
 benchmark: $(STAMP)
 	PYTHONPATH=scripts $(BIN)/python tests/benchmarks/bench_extraction.py
