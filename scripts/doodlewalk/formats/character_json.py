@@ -27,5 +27,10 @@ def read(path: str | os.PathLike) -> dict[str, Any]:
 
 
 def is_accepted(path: str | os.PathLike) -> bool:
-    """Whether the record at ``path`` accepts its photo."""
-    return read(path)["status"] == "accepted"
+    """Whether the record at ``path`` accepts its photo.
+
+    Reads the status alone: the record was validated when :func:`write` wrote it, and the workflow
+    asks this of every drawing each time it re-evaluates its jobs (after every checkpoint), where
+    validating each record again costs 20 times the read.
+    """
+    return read_json(path).get("status") == "accepted"

@@ -12,7 +12,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from doodlewalk.settings import EvolutionSettings, PhysicsSettings, defaults, from_section
+from doodlewalk.settings import EvolutionSettings, PhysicsSettings, SettingsError, defaults, from_section
 
 DEFAULT_PHYSICS: dict[str, Any] = defaults("physics")
 """Physics settings (the config's ``physics`` section, :class:`doodlewalk.settings.PhysicsSettings`)."""
@@ -65,7 +65,7 @@ def full_settings(settings: Mapping[str, Any] | None = None) -> dict[str, dict[s
     settings = dict(settings or {})
     unknown = sorted(set(settings) - {"physics", "evolution"})
     if unknown:
-        raise KeyError(f"unknown settings section(s): {', '.join(unknown)}")
+        raise SettingsError(f"unknown settings section(s): {', '.join(unknown)}")
     return {
         "physics": physics_settings(settings.get("physics")),
         "evolution": evolution_settings(settings.get("evolution")),

@@ -18,6 +18,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 from PIL import Image, ImageOps
 
+from doodlewalk.export.rest_pose import pixels_to_world
 from doodlewalk.physics import body
 from doodlewalk.formats import character_json, glb, mask_png, mesh_obj, skeleton_json, sprite_png
 from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
@@ -44,12 +45,6 @@ def bone_colours(n: int) -> np.ndarray:
 # --------------------------------------------------------------------------------------
 # The figure
 # --------------------------------------------------------------------------------------
-
-
-def world_from_pixels(points_px: np.ndarray, origin_px: Sequence[float], ppm: float) -> np.ndarray:
-    """Pixel-frame points (x right, y down) in the world frame (metres, y up), as in doodlewalk.formats.skeleton_json and motion_json."""
-    points_px = np.asarray(points_px, dtype=float)
-    return np.stack([(points_px[:, 0] - origin_px[0]) / ppm, (origin_px[1] - points_px[:, 1]) / ppm], axis=1)
 
 
 def part_outlines(plan: body.Plan) -> np.ndarray:
@@ -141,7 +136,7 @@ def pipeline_png(drawing: str, photo: np.ndarray, mask: np.ndarray, sprite: np.n
     # Edges in the faces' own colours: without them antialiasing leaves hairline seams between triangles.
     weight_axis.add_collection(PolyCollection(positions[faces], facecolors=face_colours, edgecolors=face_colours,
                                               linewidths=0.3))
-    bones_world = world_from_pixels(segments_px.reshape(-1, 2), plan.origin_px, plan.pixels_per_metre)
+    bones_world = pixels_to_world(segments_px.reshape(-1, 2), plan.origin_px, plan.pixels_per_metre)
     weight_axis.add_collection(LineCollection(bones_world.reshape(-1, 2, 2), colors="black", linewidths=0.8))
     low, high = positions.min(axis=0), positions.max(axis=0)
     margin = 0.05 * max(high - low)

@@ -20,6 +20,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
+from doodlewalk.study.plotting import pyplot
 from doodlewalk.study.questionnaire import is_positive, read_responses
 
 # What the paper reports about its 38 responses: (statement, question key, answers counted, count, total, percent).
@@ -224,10 +225,7 @@ def timings_figure(rows: Sequence[Mapping[str, Any]], setting: str):
     The time axis is logarithmic (the stages differ by two orders of magnitude). The title is
     wrapped to fit above the plot (it is centred on the axes, which the stage labels push right).
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     import matplotlib.ticker
 
     figure, axes = plt.subplots(figsize=(8.0, 3.8), dpi=110)

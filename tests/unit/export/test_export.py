@@ -1,6 +1,5 @@
 """The GLB export (doodlewalk.export, scripts/export_character.py), read back by doodlewalk.formats.glb."""
 
-import importlib.util
 import os
 import subprocess
 import sys
@@ -218,8 +217,6 @@ def test_the_private_obj_reader_reads_what_the_contract_writes(tmp_path, charact
     assert back["texture_size"] == character["mesh"]["texture_size"]
 
 
-@pytest.mark.skipif(importlib.util.find_spec("doodlewalk.formats.mesh_obj") is None,
-                    reason="doodlewalk.formats.mesh_obj (the mesh stage's reader) is not merged yet")
 def test_the_command_line_writes_the_glb_from_files(tmp_path, character):
     import json
 

@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from doodlewalk.export.rest_pose import pixels_to_world
 from doodlewalk.formats import glb, mask_png, skeleton_json, sprite_png
 from doodlewalk.formats.files import ArtifactError
 from doodlewalk.study import examples, pipeline_figure
@@ -49,13 +50,12 @@ def test_the_pipeline_figure_from_small_artifacts(tmp_path):
 
 
 def test_the_pipeline_figure_reads_the_artifacts_files(tmp_path):
-    pytest.importorskip("doodlewalk.formats.mesh_obj", reason="the mesh stage (doodlewalk.formats.mesh_obj) is not merged yet")
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
     pipeline_figure.plot_pipeline(paths, None, tmp_path / "pipeline.png", 4)
     assert is_png((tmp_path / "pipeline.png").read_bytes())
 
 
-def test_world_from_pixels_matches_the_creature_plan():
+def test_the_figures_pixel_to_world_mapping_matches_the_creature_plan():
     from doodlewalk.physics import body
     from support.example_creatures import example_skeleton
 
@@ -64,13 +64,12 @@ def test_world_from_pixels_matches_the_creature_plan():
     joints = {j["id"]: (j["x"], j["y"]) for j in skeleton["joints"]}
     start = np.array([joints[b["joints"][0]] for b in skeleton["bones"]])
     end = np.array([joints[b["joints"][1]] for b in skeleton["bones"]])
-    world = (pipeline_figure.world_from_pixels(start, plan.origin_px, plan.pixels_per_metre)
-             + pipeline_figure.world_from_pixels(end, plan.origin_px, plan.pixels_per_metre)) / 2
+    world = (pixels_to_world(start, plan.origin_px, plan.pixels_per_metre)
+             + pixels_to_world(end, plan.origin_px, plan.pixels_per_metre)) / 2
     np.testing.assert_allclose(world, plan.centres, atol=1e-9)
 
 
 def test_a_glb_of_another_skeleton_is_an_error_naming_both(tmp_path):
-    pytest.importorskip("doodlewalk.formats.mesh_obj", reason="the mesh stage (doodlewalk.formats.mesh_obj) is not merged yet")
     from support.example_creatures import example_skeleton
 
     paths = study_artifacts.make_drawing_artifacts(tmp_path)
