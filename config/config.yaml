@@ -196,6 +196,10 @@ evolution:
   # (1 - rhythm_floor) x rhythm (how closely the pose repeats one clock period
   # later); 1 leaves the paper's fitness.
   rhythm_floor: 1.0
+  # Not in the paper: the root moving less than rest_distance_fraction of the
+  # body's size over rest_seconds ends the run at rest, scored as it stands.
+  rest_seconds: 2.0
+  rest_distance_fraction: 0.02
   touch_every: 4
   check_every: 15
   failure_score: 0.0

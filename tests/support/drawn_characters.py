@@ -103,7 +103,7 @@ def motion_document(skeleton: dict, seed: int = 0, seconds: float = 4.0, fps: fl
     The early-end rules are off, so the replay (which stops at a run's end) lasts ``seconds``."""
     settings = full_settings({"evolution": {
         "touch_height_fraction": 0.0, "min_stature_fraction": 0.0, "flip_limit_rad": 1e9,
-        "max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9, "max_rise_heights": 1e9}})
+        "max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9, "max_rise_heights": 1e9, "rest_seconds": 0.0}})
     plan = plan_creature(skeleton, settings["physics"])
     layout = network_layout(plan, settings["evolution"])
     genome = np.random.default_rng(seed).normal(0.0, genome_scale, layout.n_weights)

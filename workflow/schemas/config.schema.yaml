@@ -531,6 +531,22 @@ properties:
           itself one period later or at rest. Not in the paper (a walk has a rhythm; distance alone
           does not ask for one); 1 leaves the paper's fitness.
         default: 1.0
+      rest_seconds:
+        type: number
+        minimum: 0
+        description: >
+          At rest: the root having moved less than rest_distance_fraction of the body's size
+          (its drawn length or height, the larger) over the last rest_seconds, checked at each
+          multiple of rest_seconds, ends the run as a rest, scored as it stands (distance times
+          pose factor, no penalty): a body that stays put has its distance already, so the
+          remaining steps are not simulated. Not in the paper; 0 turns it off.
+        default: 2.0
+      rest_distance_fraction:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: The at-rest rule's distance, as a fraction of the body's size (see rest_seconds).
+        default: 0.02
       touch_every:
         type: integer
         minimum: 1

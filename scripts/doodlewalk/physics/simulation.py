@@ -18,9 +18,9 @@ from doodlewalk.physics.engine import (BODY_ANGLE, BODY_CENTER, BODY_OMEGA, BODY
                                        BODY_VELOCITY, POLYGON_RADIUS, SET_SPEED, STEP, VEC_X, VEC_Y)
 from doodlewalk.physics.settings import full_settings
 
-CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch", "crouch")
+CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch", "crouch", "rest")
 """Names of how a run ended, indexed by the codes in :class:`Evaluation`.cause."""
-COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH, CROUCH = range(len(CAUSES))
+COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH, CROUCH, REST = range(len(CAUSES))
 
 
 @dataclass
@@ -133,6 +133,10 @@ def simulate(
     min_stature = 0.0 if plan.is_blob else float(evolution["min_stature_fraction"])
     top_part = int(np.argmax(plan.centres[:, 1] + reach0))
     min_top = min_stature * float(plan.centres[top_part, 1] + reach0[top_part])
+    # At rest: the root has moved less than rest_distance_fraction of the body's length over the
+    # last rest_seconds (checked at each multiple of rest_seconds): the distance is final.
+    rest_steps = int(round(float(evolution["rest_seconds"]) * float(physics["steps_per_second"])))
+    rest_distance = float(evolution["rest_distance_fraction"]) * max(plan.body_length_m, plan.height_m)
     # Only these parts' positions are read for the posture rules (columns: touch parts, then the top).
     posture_parts = np.concatenate([touch_parts, [top_part] if min_stature > 0 else []]).astype(int)
     if take is None:
@@ -185,6 +189,7 @@ def simulate(
     scored = np.ones(0, dtype=bool)
     all_scored = True
     prev_angles, prev_x, prev_y = np.zeros((0, n_b)), np.zeros(0), np.zeros(0)
+    rest_x = np.zeros(0)  # the root's x at the last rest check
     direction, extreme, changes = np.zeros((0, n_j)), np.zeros((0, n_j)), np.zeros((0, n_j))
     deviation = np.zeros((0, n_j + 1))
     rhythm = np.zeros((0, 1 + 3 * n_f))
@@ -330,12 +335,21 @@ def simulate(
                         reach, _ = body_parts.part_extents(plan.lengths[top_part], plan.widths[top_part] / 2,
                                                            angles[rows][:, top_part])
                         crouched[rows] = heights[:, n_t] + reach < min_top
-            bad = fast | flipped | high | jittery | touched | crouched
+            resting = np.zeros(m, dtype=bool)
+            if rest_steps > 0:
+                rows = np.flatnonzero(age % rest_steps == 0) if not aligned else (
+                    np.arange(m) if k % rest_steps == 0 else np.zeros(0, int))
+                if len(rows):
+                    resting[rows] = ((age[rows] > 0) & (age[rows] < n_steps)
+                                     & (np.abs(root_x[rows] - rest_x[rows]) < rest_distance))
+                    rest_x[rows] = root_x[rows]
+            bad = fast | flipped | high | jittery | touched | crouched | resting
             if not all_scored:
                 bad &= scored
             done = age >= n_steps
             if bad.any():
-                rule = np.select([fast, high, jittery, flipped, touched], [SPEED, HEIGHT, JITTER, FLIP, TOUCH], CROUCH)
+                rule = np.select([fast, high, jittery, flipped, touched, crouched],
+                                 [SPEED, HEIGHT, JITTER, FLIP, TOUCH, CROUCH], REST)
                 rows = np.flatnonzero(bad)
                 who = ids[rows]
                 cause[who] = rule[rows]
@@ -357,10 +371,10 @@ def simulate(
                 keep = ~leaving
                 for i in ids[leaving]:
                     builts[i] = None  # free the world
-                (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes, deviation, rhythm,
-                 history, w1, w2, inputs, hidden, motor_out) = (
-                    a[keep] for a in (ids, age, scored, prev_angles, prev_x, prev_y, direction, extreme, changes,
-                                      deviation, rhythm, history, w1, w2, inputs, hidden, motor_out))
+                (ids, age, scored, prev_angles, prev_x, prev_y, rest_x, direction, extreme, changes, deviation,
+                 rhythm, history, w1, w2, inputs, hidden, motor_out) = (
+                    a[keep] for a in (ids, age, scored, prev_angles, prev_x, prev_y, rest_x, direction, extreme,
+                                      changes, deviation, rhythm, history, w1, w2, inputs, hidden, motor_out))
                 all_scored = bool(scored.all())
                 m = len(ids)
                 worlds, bodies, roots, joints = flat_lists()
@@ -396,6 +410,7 @@ def simulate(
                     np.concatenate([scored, np.ones(c, bool)])
                 prev_angles = np.concatenate([prev_angles, new_angles])
                 prev_x, prev_y = np.concatenate([prev_x, new_x]), np.concatenate([prev_y, new_y])
+                rest_x = np.concatenate([rest_x, new_x])
                 direction, extreme, changes = (np.concatenate([a, zeros]) for a in (direction, extreme, changes))
                 deviation = np.concatenate([deviation, np.zeros((c, n_j + 1))])
                 rhythm = np.concatenate([rhythm, np.zeros((c, rhythm.shape[1]))])

@@ -223,18 +223,24 @@ def test_replay_frame_zero_is_the_drawn_pose_standing_on_the_ground(kind, fps):
     assert replay["positions"][1:].std(axis=0).max() > 0, "the body moves after frame 0"
 
 
+@pytest.mark.parametrize("rest_seconds", [0.0, 2.0])
 @pytest.mark.parametrize("kind", ["quadruped", "twelve"])
-def test_a_real_creature_whose_motors_hold_still_comes_to_rest_and_still_gets_a_loop(kind):
+def test_a_real_creature_whose_motors_hold_still_comes_to_rest_and_still_gets_a_loop(kind, rest_seconds):
     skeleton = example_skeleton(kind)
-    # The paper's speed control: zero outputs hold every joint still.
+    # The paper's speed control: zero outputs hold every joint still. With the at-rest rule the
+    # run (and its replay) ends at the first rest check, and the loop lies before it.
     settings = full_settings({"physics": {"motor_control": "speed"},
-                                       "evolution": {"seconds": 5.0, "clock_hz": 0.0}})
+                              "evolution": {"seconds": 5.0, "clock_hz": 0.0, "rest_seconds": rest_seconds}})
     layout = network_layout(plan_creature(skeleton), settings["evolution"])
     genome = {"weights": np.zeros(layout.n_weights), "settings": settings, "seed": np.int64(4),
               "best_fitness": np.zeros(1)}
     seed = analyse_seed(skeleton, genome, MotionSettings())
     assert seed.loop.at_rest and seed.periodicity == 0.0 and seed.body_lengths < 0.01
-    assert 30 <= seed.loop.start < seed.loop.end < 151 and seed.loop.seam_error < 1e-3
+    if rest_seconds:
+        assert seed.cause == "rest" and seed.end_time_s == pytest.approx(rest_seconds)
+        assert 0 <= seed.loop.start < seed.loop.end <= rest_seconds * FPS + 1 and seed.loop.seam_error < 5e-3
+    else:
+        assert 30 <= seed.loop.start < seed.loop.end < 151 and seed.loop.seam_error < 1e-3
     ranked = rank_seeds([seed], MotionSettings())
     assert ranked[0].score < 0.2 * 0.01 and "at rest" in choice_reason(ranked, FPS)
 

@@ -19,10 +19,11 @@ from support.example_creatures import example_skeleton, skeleton_from_points
 KINDS = ("stick", "quadruped", "twelve", "blob")
 NO_RULES = {"evolution": {"max_direction_changes_per_s": 1e9, "max_speed_m_s": 1e9,
                           "flip_limit_rad": 1e9, "max_rise_heights": 1e9, "touch_height_fraction": 0.0,
-                          "min_stature_fraction": 0.0}}
+                          "min_stature_fraction": 0.0, "rest_seconds": 0.0}}
 # The paper's controller: desired joint speeds, no clock, one joint span, no posture rules.
 PAPER = {"physics": {"motor_control": "speed", "motor_max_speed_rad_s": 2.0, "trunk_joint_range_rad": 0.5},
-         "evolution": {"clock_hz": 0.0, "touch_height_fraction": 0.0, "min_stature_fraction": 0.0}}
+         "evolution": {"clock_hz": 0.0, "touch_height_fraction": 0.0, "min_stature_fraction": 0.0,
+                       "rest_seconds": 0.0}}
 
 
 def skeleton(kind):
@@ -269,7 +270,7 @@ def test_tiny_tip_holds_still_with_motors_holding():
     assert plan.lengths[-1] == pytest.approx(0.036, abs=1e-3) and plan.widths[-1] == pytest.approx(0.02)
     assert plan.masses[-1] < plan.masses[plan.root] / 40
     zero = np.zeros((1, network_layout(plan).n_weights))
-    evaluation, rec = simulate(plan, zero, {"evolution": {"seconds": 5.0}}, stop_on_early_end=False,
+    evaluation, rec = simulate(plan, zero, {"evolution": {"seconds": 5.0, "rest_seconds": 0.0}}, stop_on_early_end=False,
                                         record_every=1)
     assert CAUSES[evaluation.cause[0]] == "completed"
     # Motors holding still: no part turns fast (without the inertia floor the finger reaches 20 rad/s).
@@ -461,6 +462,42 @@ def test_a_genome_stored_before_a_setting_existed_replays_as_it_was_evolved():
     assert settings["physics"]["trunk_joint_range_rad"] == 0.4
     assert settings["evolution"]["touch_height_fraction"] == 0.0
     assert settings["evolution"]["min_stature_fraction"] == 0.0 and settings["evolution"]["rhythm_floor"] == 1.0
+    assert settings["evolution"]["rest_seconds"] == 0.0
     # A genome that stores them keeps its own values.
     new = full_settings(None)
     assert stored_settings(settings_json(new)) == new
+
+
+def test_a_body_that_stays_put_ends_the_run_at_rest_with_its_score_as_it_stands():
+    """Zero weights (speed control): the motors hold the drawn pose, the body settles and stays
+    put, so the run ends at the first rest check, scored distance x pose factor with no penalty."""
+    plan = plan_creature(skeleton("quadruped"), PAPER["physics"])
+    still = np.zeros((1, network_layout(plan, PAPER["evolution"]).n_weights))
+    rules = {**PAPER, "evolution": {**PAPER["evolution"], "rest_seconds": 1.0}}
+    evaluation = evaluate(plan, still, rules, 4.0)
+    assert CAUSES[evaluation.cause[0]] == "rest"
+    assert evaluation.steps[0] == 60 and evaluation.end_time[0] == pytest.approx(1.0)
+    expected = abs(evaluation.distance[0]) * evaluation.pose_factor[0]
+    assert evaluation.fitness[0] == pytest.approx(expected)
+    off = evaluate(plan, still, PAPER, 4.0)
+    assert CAUSES[off.cause[0]] == "completed" and off.steps[0] == 240
+    assert evaluation.distance[0] == pytest.approx(off.distance[0], abs=1e-3), "at rest, the distance was final"
+
+
+def test_the_rest_rule_spares_a_moving_body_and_is_the_same_pooled_or_in_lock_step():
+    plan = plan_creature(skeleton("quadruped"))
+    settings = {"evolution": {"rest_seconds": 0.5, "rest_distance_fraction": 0.05}}
+    batch = genomes(plan, 10, seed=4, scale=1.0, settings=settings)
+    together = evaluate(plan, batch, settings, 3.0)
+    causes = [CAUSES[c] for c in together.cause]
+    assert "rest" in causes
+    off = evaluate(plan, batch, {"evolution": {"rest_seconds": 0.0}}, 3.0)
+    for i, cause in enumerate(causes):
+        if cause != "rest":  # the rule changed nothing for the others
+            assert together.fitness[i] == off.fitness[i] and together.cause[i] == off.cause[i]
+        else:  # it moved less than 5 % of the body's size in the last half second
+            assert together.steps[i] % 30 == 0 and together.steps[i] < off.steps[i]
+    order = iter([9, 2, 5, 0, 1, 3, 4, 6, 7, 8])
+    pooled, _ = simulate(plan, batch, settings, 3.0, take=lambda: next(order, None), pool_size=3)
+    for field in Evaluation.FIELDS:
+        assert np.array_equal(getattr(pooled, field), getattr(together, field)), field
