@@ -1,5 +1,5 @@
 """The library's layers: formats and settings at the bottom, a subpackage per stage above them,
-workflow support beside the scripts; lower layers never import higher ones, nothing imports a script,
+workflow support on top, beside the scripts; lower layers never import higher ones, nothing imports a script,
 and only conftest and common.smk touch the import path."""
 
 import ast
@@ -76,7 +76,8 @@ def test_a_library_module_imports_only_lower_layers_and_no_script(path):
     if layer in ("formats", "settings"):
         assert not used, f"{path}: the bottom layer imports {sorted(used)}"
     elif layer == "workflow":
-        assert used <= {"formats", "settings"}, f"{path}: workflow support imports {used}"
+        # The top layer: it may use any stage (the config check asks the stages what they accept).
+        assert used <= {"formats", "settings"} | set(STAGES), f"{path}: workflow support imports {used}"
     else:
         assert layer in STAGES, f"{path}: not in a known layer"
         assert used <= {"formats", "settings"} | ALLOWED[layer], (

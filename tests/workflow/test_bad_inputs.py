@@ -228,6 +228,29 @@ def test_a_config_value_out_of_range_or_of_the_wrong_type_names_the_key(bad_run,
     assert key in output and words in output, output[-2000:]
 
 
+@pytest.mark.parametrize(
+    "section, key, value, words",
+    [
+        ("evolution", "optimizer", "hillclimb", "unknown optimizer 'hillclimb'"),
+        ("motion", "fps", 7, "must divide"),
+        ("evolution", "seconds", 0.01, "too short for a loop"),
+    ],
+)
+def test_a_config_value_that_fails_with_another_key_stops_the_run_before_any_job(bad_run, section, key, value, words):
+    # Regression: these passed the schema and failed in evolve_controller (a bare KeyError for an
+    # optimizer) or in choose_motion, after every evolution had run.
+    clone = bad_run["clone"]
+    config = yaml.safe_load(bad_run["config"].read_text(encoding="utf-8"))
+    config.setdefault(section, {})[key] = value
+    path = clone / "cross-config.yaml"
+    path.write_text(yaml.safe_dump(config), encoding="utf-8")
+    result = snakemake(clone, "-n", "--configfile", path.name)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert f"{section}.{key}" in output and words in output, output[-2000:]
+    assert "Traceback" not in output and "rule " not in output
+
+
 def test_two_files_with_one_name_stop_the_run_naming_both(bad_run, tmp_path):
     clone = bad_run["clone"]
     drawings = tmp_path / "clash"

@@ -11,10 +11,18 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
 
 from doodlewalk.formats import character_json  # noqa: E402
+from doodlewalk.settings import SettingsError  # noqa: E402
+from doodlewalk.workflow.config_check import check_config  # noqa: E402
 from doodlewalk.workflow.drawings import DrawingsError, find_drawings  # noqa: E402
 from doodlewalk.workflow.run_lock import claim_directory  # noqa: E402
 
 validate(config, "../schemas/config.schema.yaml")
+# The constraints between keys (frame rate and step rate, replay length, optimizer name), which
+# would otherwise fail hours into a run.
+try:
+    check_config(config)
+except SettingsError as error:
+    raise WorkflowError(f"config: {error}")
 
 # A run killed with SIGKILL leaves Snakemake's directory lock behind; the main
 # process claims the directory (a flock the kernel frees when a process dies)

@@ -6,6 +6,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from doodlewalk.settings import SettingsError
 
 
 class GeneticAlgorithm:
@@ -97,8 +98,26 @@ OPTIMIZERS = ("CMA", "DiagonalCMA", "DE", "TwoPointsDE", "GA")
 """Optimizer names known here; any other name is looked up in nevergrad's registry."""
 
 
+def optimizer_name(name: str, source: str = "evolution.optimizer") -> str:
+    """The canonical spelling of an optimizer name given in any case: one of :data:`OPTIMIZERS`,
+    or a name in nevergrad's registry (imported only for such names). An unknown name is a
+    SettingsError listing the choices."""
+    text = str(name).strip()
+    for known in OPTIMIZERS:
+        if known.lower() == text.lower():
+            return known
+    import nevergrad as ng
+
+    registry = {key.lower(): key for key in ng.optimizers.registry}
+    if text.lower() in registry:
+        return registry[text.lower()]
+    raise SettingsError(f"{source}: unknown optimizer {name!r}; choose one of {', '.join(OPTIMIZERS)} "
+                        f"(any case) or a nevergrad optimizer name, such as NGOpt or OnePlusOne")
+
+
 def make_optimizer(name: str, dimension: int, evolution: Mapping[str, Any], seed: int):
-    """The optimizer ``name`` ("GA" is :class:`GeneticAlgorithm`, the rest nevergrad's)."""
+    """The optimizer ``name`` ("GA" is :class:`GeneticAlgorithm`, the rest nevergrad's), in any case."""
+    name = optimizer_name(name)
     if name == "GA":
         return GeneticAlgorithm(
             dimension, evolution["population"], seed, tournament=evolution["ga_tournament"],
