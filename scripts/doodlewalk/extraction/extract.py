@@ -113,3 +113,9 @@ def find_character(photo_path, settings: ExtractionSettings) -> dict:
     except (PhotoError, RefusedDrawing) as error:
         log.warning("refused: %s", error)
         return refusal_record(photo_path, str(error), settings)
+    except Exception as error:  # noqa: BLE001 - one photo never stops the other drawings
+        # Not a refusal we foresaw: keep the traceback in the log, refuse the photo, go on.
+        log.exception("unexpected error on %s", photo_path)
+        reason = (f"{Path(photo_path).name}: could not be processed ({type(error).__name__}: {error}); "
+                  f"this is a doodlewalk bug: the log has the details")
+        return refusal_record(photo_path, reason, settings)

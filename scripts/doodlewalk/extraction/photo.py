@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from PIL import Image, ImageFile, ImageOps, UnidentifiedImageError
+from PIL import Image, ImageFile, ImageOps, PngImagePlugin, UnidentifiedImageError
 
 # Formats a phone, a scanner or an image editor saves; anything else behind an
 # image's name is refused rather than handed to a less-used decoder.
@@ -26,6 +26,31 @@ ACCEPTED_FORMATS = ("PNG", "JPEG", "WEBP", "BMP", "TIFF", "GIF")
 ImageFile.LOAD_TRUNCATED_IMAGES = False
 Image.MAX_IMAGE_PIXELS = None  # open_photo checks the size itself, from the header, with a clear message
 Image.init()  # register every plugin, so the formats= filter of Image.open knows them
+
+
+def _dropping_oversized_text(handler):
+    """A PNG text-chunk handler that drops a chunk beyond Pillow's text limits instead of failing.
+
+    Pillow raises ValueError when a compressed text chunk inflates past MAX_TEXT_CHUNK (1 MB: a
+    long zTXt comment, the compressed XMP block photo editors write) or the text in all chunks
+    passes MAX_TEXT_MEMORY; the limits guard against text bombs, but the pixels are fine. The
+    chunk's bytes are still returned, so its checksum is still checked."""
+    def chunk(self, pos: int, length: int) -> bytes:
+        start = self.fp.tell()
+        try:
+            return handler(self, pos, length)
+        except ValueError:
+            self.fp.seek(start)
+            return ImageFile._safe_read(self.fp, length)
+    chunk.__name__ = handler.__name__
+    chunk.drops_oversized_text = True
+    return chunk
+
+
+for _name in ("chunk_tEXt", "chunk_zTXt", "chunk_iTXt"):
+    _handler = getattr(PngImagePlugin.PngStream, _name)
+    if not getattr(_handler, "drops_oversized_text", False):
+        setattr(PngImagePlugin.PngStream, _name, _dropping_oversized_text(_handler))
 
 # An alpha channel carries information only when at least this fraction of
 # pixels is transparent (alpha below 128); scans saved as RGBA often have an

@@ -247,3 +247,22 @@ def test_two_characters_of_a_size_are_not_a_page_of_lookalikes(tmp_path):
     (tmp_path / filename).write_bytes(data)
     record = extract(tmp_path / filename, ExtractionSettings(), with_sprite=False)["record"]
     assert record["status"] == "accepted" and len(record["candidates"]) >= 2
+
+
+def test_an_unforeseen_error_on_one_photo_refuses_it_naming_the_file(tmp_path, monkeypatch, caplog):
+    # One photo never stops the run: an error nobody foresaw (here a decoder's) becomes a refusal
+    # naming the file and the error, with the traceback in the log.
+    import doodlewalk.extraction.extract as extract_module
+
+    def broken(*args, **kwargs):
+        raise ArithmeticError("a decoder fell over")
+
+    monkeypatch.setattr(extract_module, "extract", broken)
+    photo = tmp_path / "Cat Photo.png"
+    Image.new("RGB", (100, 100), "white").save(photo)
+    record = find_character(photo, ExtractionSettings())
+    assert record["status"] == "refused" and record["source"] == "Cat Photo.png"
+    assert record["reason"].startswith("Cat Photo.png: could not be processed (ArithmeticError: a decoder fell over)")
+    character_json.write(tmp_path / "character.json", record)  # a valid record (write validates)
+    assert not character_json.is_accepted(tmp_path / "character.json")
+    assert "Traceback" in caplog.text or any(r.exc_info for r in caplog.records)

@@ -100,3 +100,57 @@ def test_huge_images_are_refused_before_decoding(tmp_path):
     assert path.stat().st_size < 5_000_000
     with pytest.raises(PhotoError, match="megapixels"):
         open_photo(path, PhotoLimits(max_megapixels=64))
+
+
+def text_png(tmp_path, name, add):
+    """marked_image() as a PNG with text chunks added by ``add(info)``."""
+    from PIL import PngImagePlugin
+
+    info = PngImagePlugin.PngInfo()
+    add(info)
+    return save(tmp_path, name, marked_image(), pnginfo=info)
+
+
+def random_text(n, seed=0):
+    return "".join(np.random.default_rng(seed).choice(list("abcdefghij "), n))
+
+
+@pytest.mark.parametrize("kind", ["zTXt comment", "compressed XMP (iTXt)", "after the pixels"])
+def test_a_text_chunk_that_inflates_past_pillows_limit_is_dropped_and_the_pixels_kept(tmp_path, kind):
+    # Regression: a 2 MB zTXt comment, or the large compressed XMP block of photo editors, raised
+    # ValueError ("Decompressed data too large") in find_character and stopped the whole run.
+    big = random_text(2_000_000)
+    if kind == "zTXt comment":
+        path = text_png(tmp_path, "z.png", lambda info: info.add_text("Comment", big, zip=True))
+    elif kind == "compressed XMP (iTXt)":
+        path = text_png(tmp_path, "x.png", lambda info: info.add_itxt("XML:com.adobe.xmp", big, zip=True))
+    else:  # a zTXt chunk between the image data and IEND
+        path = text_png(tmp_path, "a.png", lambda info: info.add_text("Title", "small"))
+        data = path.read_bytes()
+        import struct
+        import zlib
+
+        body = b"Comment\0\0" + zlib.compress(big.encode())
+        chunk = struct.pack(">I", len(body)) + b"zTXt" + body + struct.pack(">I", zlib.crc32(b"zTXt" + body))
+        path.write_bytes(data[:-12] + chunk + data[-12:])
+    photo = open_photo(path)
+    assert photo.rgb.shape == (80, 120, 3) and tuple(photo.rgb[5, 5]) == (255, 0, 0)
+
+
+def test_text_beyond_pillows_total_text_memory_is_dropped(tmp_path, monkeypatch):
+    from PIL import PngImagePlugin
+
+    monkeypatch.setattr(PngImagePlugin, "MAX_TEXT_MEMORY", 10_000)
+    path = text_png(tmp_path, "t.png", lambda info: [info.add_text(f"k{i}", random_text(4000, i)) for i in range(5)])
+    assert open_photo(path).rgb.shape == (80, 120, 3)
+
+
+def test_a_text_chunk_with_a_wrong_checksum_is_still_damage(tmp_path):
+    path = text_png(tmp_path, "c.png", lambda info: info.add_text("Comment", random_text(2_000_000), zip=True))
+    data = bytearray(path.read_bytes())
+    at = data.index(b"zTXt")
+    length = int.from_bytes(data[at - 4:at], "big")
+    data[at + 4 + length] ^= 0xFF  # the chunk's CRC
+    path.write_bytes(bytes(data))
+    with pytest.raises(PhotoError, match="c.png"):
+        open_photo(path)
