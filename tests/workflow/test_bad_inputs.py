@@ -251,6 +251,22 @@ def test_a_config_value_that_fails_with_another_key_stops_the_run_before_any_job
     assert "Traceback" not in output and "rule " not in output
 
 
+def test_a_drawings_folder_inside_results_stops_the_run_and_the_users_files_stay(bad_run):
+    # Regression: with the photos in results/cat/ (cat.png beside the user's own sprite.png) the run
+    # wrote over the user's sprite.png and exited 0.
+    clone = bad_run["clone"]
+    folder = clone / "results" / "users_cat"
+    folder.mkdir(parents=True)
+    shutil.copy(clone / "drawings" / "My Drawing.png", folder / "users_cat.png")
+    (folder / "sprite.png").write_bytes(b"the user's own file")
+    result = snakemake(clone, "--configfile", bad_run["config"].name, "--config", f"drawings={folder}")
+    output = result.stdout + result.stderr
+    assert result.returncode != 0 and "lies inside the workflow's results/ folder" in output, output[-2000:]
+    assert (folder / "sprite.png").read_bytes() == b"the user's own file"
+    assert sorted(p.name for p in folder.iterdir()) == ["sprite.png", "users_cat.png"]
+    shutil.rmtree(folder)
+
+
 def test_two_files_with_one_name_stop_the_run_naming_both(bad_run, tmp_path):
     clone = bad_run["clone"]
     drawings = tmp_path / "clash"

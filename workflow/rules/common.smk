@@ -13,7 +13,7 @@ sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
 from doodlewalk.formats import character_json  # noqa: E402
 from doodlewalk.settings import SettingsError  # noqa: E402
 from doodlewalk.workflow.config_check import check_config  # noqa: E402
-from doodlewalk.workflow.drawings import DrawingsError, find_drawings  # noqa: E402
+from doodlewalk.workflow.drawings import DrawingsError, check_apart, find_drawings  # noqa: E402
 from doodlewalk.workflow.run_lock import claim_directory  # noqa: E402
 
 validate(config, "../schemas/config.schema.yaml")
@@ -36,6 +36,7 @@ if workflow.is_main_process:
         )
 
 try:
+    check_apart(config["drawings"])
     DRAWINGS, SKIPPED = find_drawings(config["drawings"], config["select"])
 except DrawingsError as error:
     raise WorkflowError(f"drawings folder: {error}")

@@ -84,6 +84,26 @@ def find_drawings(
     return dict(sorted(found.items())), skipped
 
 
+WORKFLOW_FOLDERS = ("results", "logs", "benchmarks", ".snakemake")
+"""The folders the workflow writes, relative to its working directory."""
+
+
+def check_apart(folder: str | os.PathLike, workdir: str | os.PathLike = ".",
+                written: tuple[str, ...] = WORKFLOW_FOLDERS) -> None:
+    """Refuse a drawings folder that overlaps a folder the workflow writes (is one, lies inside one,
+    or holds one), with a DrawingsError naming both: the run would otherwise write over the
+    user's files (a ``sprite.png`` of theirs in ``results/cat/``) or read its own output as drawings."""
+    drawings = Path(folder).resolve()
+    for name in written:
+        output = (Path(workdir) / name).resolve()
+        if drawings == output or output in drawings.parents:
+            raise DrawingsError(f"the drawings folder {folder} lies inside the workflow's {name}/ folder "
+                                f"({output}), which the run writes; keep the photos elsewhere")
+        if drawings in output.parents:
+            raise DrawingsError(f"the drawings folder {folder} holds the workflow's {name}/ folder ({output}), "
+                                f"which the run writes; keep the photos in a folder of their own")
+
+
 def drawing_names(folder: str | Path) -> list[str]:
     """Every drawing's name in the drawings folder (``select`` does not matter: a response may be about any)."""
     found, _ = find_drawings(folder, [])

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from doodlewalk.workflow.drawings import NAME_PATTERN, DrawingsError, drawing_name, find_drawings
+from doodlewalk.workflow.drawings import NAME_PATTERN, DrawingsError, check_apart, drawing_name, find_drawings
 
 
 @pytest.mark.parametrize(
@@ -71,3 +71,27 @@ def test_select_keeps_named_drawings_and_rejects_unknown_names(tmp_path):
 def test_missing_folder_is_an_error(tmp_path):
     with pytest.raises(DrawingsError, match="does not exist"):
         find_drawings(tmp_path / "nope")
+
+
+@pytest.mark.parametrize("where", ["results/cat", "results", "logs/x", "benchmarks", ".snakemake/photos", "."])
+def test_a_drawings_folder_overlapping_the_workflows_own_folders_is_refused(tmp_path, where):
+    # Regression: with the drawings in results/cat/ (cat.png beside a sprite.png of the user's), the
+    # run wrote over the user's sprite.png and exited 0.
+    folder = tmp_path / where
+    folder.mkdir(parents=True, exist_ok=True)
+    with pytest.raises(DrawingsError, match="the drawings folder .* (lies inside|holds) the workflow's"):
+        check_apart(folder, tmp_path)
+
+
+@pytest.mark.parametrize("where", ["study/drawings", "photos", "results-old", "my_logs"])
+def test_a_drawings_folder_of_its_own_is_accepted(tmp_path, where):
+    folder = tmp_path / where
+    folder.mkdir(parents=True)
+    check_apart(folder, tmp_path)
+
+
+def test_a_link_into_results_counts_as_results(tmp_path):
+    (tmp_path / "results" / "cat").mkdir(parents=True)
+    os.symlink(tmp_path / "results" / "cat", tmp_path / "photos")
+    with pytest.raises(DrawingsError, match="lies inside the workflow's results/"):
+        check_apart(tmp_path / "photos", tmp_path)
