@@ -17,7 +17,23 @@ def test_rows_in_name_order_with_reasons_on_one_line():
         "b": {"status": "refused", "source": "b.png", "reason": "too\tmany\nlines"},
         "a": {"status": "accepted", "source": "a.jpg", "reason": None},
     })
-    assert text == "drawing\tsource\tstatus\treason\na\ta.jpg\taccepted\t\nb\tb.png\trefused\ttoo many lines\n"
+    assert text == "drawing\tsource\tstatus\treason\na\ta.jpg\taccepted\t\nb\tb.png\trefused\ttoo\\tmany\\nlines\n"
+
+
+@pytest.mark.parametrize("source", ["cat\tx\taccepted\t.png", "cat\nforged\tforged.png\trefused\tfake.png",
+                                    "a\rb.png", "a\x0bb\x0c\x1c\x85.png", "line\u2028sep\u2029.png", "back\\slash.png",
+                                    "undecodable\udcff.png", "Zoé 猫.png"])
+def test_a_file_name_with_any_character_cannot_forge_a_row(tmp_path, source):
+    # Regression: a tab or newline in a file name injected rows into drawings.tsv (the gallery
+    # crashed, or listed an invented drawing as refused).
+    records = {"cat": {"status": "refused", "source": source, "reason": f"{source}: blank page\n"},
+               "dog": {"status": "accepted", "source": "dog.png", "reason": None}}
+    (tmp_path / "drawings.tsv").write_bytes(drawings_table(records).encode("utf-8", "surrogateescape"))
+    assert len((tmp_path / "drawings.tsv").read_bytes().split(b"\n")) == 4  # header, two rows, end
+    assert read_table(tmp_path / "drawings.tsv") == [
+        {"drawing": "cat", "source": source, "status": "refused", "reason": f"{source}: blank page\n"},
+        {"drawing": "dog", "source": "dog.png", "status": "accepted", "reason": ""},
+    ]
 
 
 def test_the_written_table_reads_back(tmp_path):
@@ -29,7 +45,7 @@ def test_the_written_table_reads_back(tmp_path):
         paths.append(str(tmp_path / name / "character.json"))
     write_table(paths, str(tmp_path / "drawings.tsv"))
     assert read_table(tmp_path / "drawings.tsv") == [
-        {"drawing": "amy", "source": "amy.jpg", "status": "refused", "reason": "torn page"},
+        {"drawing": "amy", "source": "amy.jpg", "status": "refused", "reason": "torn\tpage"},
         {"drawing": "zed", "source": "zed.png", "status": "refused", "reason": "blank"},
     ]
 
