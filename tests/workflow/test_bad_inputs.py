@@ -20,6 +20,7 @@ import yaml
 from support import bad_inputs as bad
 from doodlewalk.formats.files import read_json
 from doodlewalk.formats import mask_png, skeleton_json
+from doodlewalk.preview.drawings_table import read_table
 from doodlewalk.workflow.drawings import drawing_name
 from support.workflow_harness import copy_corpus, fresh_copy, nothing_left_to_do, snakemake, write_config
 
@@ -78,7 +79,7 @@ def bad_run(tmp_path_factory):
     config = write_config(clone, drawings, study={"responses": str(responses)})
     result = snakemake(clone, "-j2", "--configfile", config.name)
     assert result.returncode == 0, result.stderr[-5000:]
-    table = list(csv.DictReader((clone / "results" / "drawings.tsv").open(encoding="utf-8"), delimiter="\t"))
+    table = read_table(clone / "results" / "drawings.tsv")
     return {"clone": clone, "result": result, "sources": sources, "rows": {r["drawing"]: r for r in table},
             "config": config}
 
@@ -100,7 +101,9 @@ def test_refused_with_the_file_and_the_reason(bad_run, maker):
     assert record["reason"].startswith(f"{filename}: ") and REFUSED[maker] in record["reason"], record["reason"]
     row = bad_run["rows"][name]
     assert (row["source"], row["status"], row["reason"]) == (filename, "refused", record["reason"])
-    assert f"{filename}: {record['reason']}" in bad_run["result"].stderr, "the run's end repeats every refusal"
+    stderr = bad_run["result"].stderr
+    assert f"  {record['reason']}" in stderr, "the run's end repeats every refusal"
+    assert f"{filename}: {record['reason']}" not in stderr, "the refusal names its file once"
     assert folder_files(bad_run["clone"], name) == ["character.json"], "nothing else is written for it"
 
 

@@ -11,6 +11,7 @@ from snakemake.utils import validate
 sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
 
 from doodlewalk.formats import character_json  # noqa: E402
+from doodlewalk.preview.drawings_table import read_table  # noqa: E402
 from doodlewalk.settings import SettingsError  # noqa: E402
 from doodlewalk.workflow.config_check import check_config  # noqa: E402
 from doodlewalk.workflow.drawings import DrawingsError, check_apart, find_drawings  # noqa: E402
@@ -150,14 +151,15 @@ def report_refused(log_path=None):
     table = Path("results/drawings.tsv")
     if not table.exists():
         return
-    lines = table.read_text(encoding="utf-8").splitlines()[1:]
-    refused = [line.split("\t") for line in lines if "\trefused\t" in line]
+    refused = [row for row in read_table(table) if row["status"] == "refused"]
     for skipped_path, skipped_reason in SKIPPED.items():
         logger.warning(f"skipped {skipped_path}: {skipped_reason}")
     if refused:
         logger.warning(f"{len(refused)} drawing(s) refused (see results/drawings.tsv):")
-        for fields in refused:
-            logger.warning(f"  {fields[1]}: {fields[3]}")
+        for row in refused:
+            # A reason names its file already ("cat.png: a blank page"); the name is not said twice.
+            reason = row["reason"]
+            logger.warning(f"  {reason if reason.startswith(row['source'] + ':') else row['source'] + ': ' + reason}")
 
 
 onsuccess:
