@@ -12,6 +12,7 @@ sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
 
 from doodlewalk.formats import character_json  # noqa: E402
 from doodlewalk.preview.drawings_table import read_table  # noqa: E402
+from doodlewalk.study.responses import find_exports  # noqa: E402
 from doodlewalk.settings import SettingsError  # noqa: E402
 from doodlewalk.workflow.config_check import check_config  # noqa: E402
 from doodlewalk.workflow.drawings import DrawingsError, check_apart, find_drawings  # noqa: E402
@@ -187,10 +188,17 @@ TIMED_RULES = [
 ]
 
 
+# The questionnaire exports: every regular *.csv file directly in the study.responses folder, by
+# name; anything else there is skipped with a warning naming it.
+RESPONSE_EXPORTS, SKIPPED_EXPORTS = find_exports(STUDY["responses"])
+if workflow.is_main_process:
+    for skipped_path, skipped_reason in SKIPPED_EXPORTS.items():
+        logger.warning(f"skipped {skipped_path}: {skipped_reason}")
+
+
 def response_exports(wildcards=None):
-    """The questionnaire exports: every *.csv directly in the study.responses folder, by name."""
-    folder = Path(STUDY["responses"])
-    return sorted(str(path) for path in folder.glob("*.csv")) if folder.is_dir() else []
+    """The questionnaire exports (see RESPONSE_EXPORTS)."""
+    return list(RESPONSE_EXPORTS)
 
 
 def all_drawing_names(wildcards):

@@ -19,7 +19,7 @@ from typing import Any, Iterable, Sequence
 
 import jsonschema
 
-from doodlewalk.formats.files import ArtifactError, schema, write_json
+from doodlewalk.formats.files import schema, write_json
 from doodlewalk.study.questionnaire import (COLUMNS, COMMENTS, DRAWING, LIKERT_KEYS, PARTICIPANT, QUESTIONS,
                                             REQUIRED_COLUMNS, RESPONSES_FORMAT, TIMESTAMP, split_emotions)
 log = logging.getLogger(__name__)
@@ -110,15 +110,83 @@ def parse_responses(text: str, source: str, drawings: Iterable[str]) -> tuple[li
     return responses, problems
 
 
+def find_exports(folder: str | Path) -> tuple[list[str], dict[str, str]]:
+    """The questionnaire exports in ``folder``: (every regular ``*.csv`` file, any case, by name;
+    every other entry -> why it is skipped). Hidden files and Markdown notes (a README) are
+    passed over in silence; a missing folder has no exports."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        return [], {}
+    exports, skipped = [], {}
+    for entry in sorted(folder.iterdir()):
+        name = entry.name
+        if name.startswith(".") or name.lower().endswith(".md"):
+            continue
+        if not name.lower().endswith(".csv"):
+            skipped[str(entry)] = "not a .csv export (download the responses from Google Forms as CSV)"
+        elif entry.is_dir():
+            skipped[str(entry)] = "a folder, not an export"
+        elif not entry.is_file():
+            skipped[str(entry)] = "not a regular file (a broken link, a pipe or a device)"
+        else:
+            exports.append(str(entry))
+    return exports, skipped
+
+
+def where(problem: dict) -> str:
+    """``file:line`` of a problem, or the file alone for a problem with the whole file (line 0)."""
+    return f"{problem['file']}:{problem['line']}" if problem["line"] else problem["file"]
+
+
+class ExportError(ValueError):
+    """An export that cannot be read as text; the message names the file and the reason."""
+
+
+def decode_export(data: bytes, source: str) -> tuple[str, str]:
+    """The text of an export and the encoding it was in: UTF-8 with or without a BOM (Google
+    Forms), UTF-16 with a BOM (Excel's "Unicode text") or without one (told by its zero bytes),
+    else Windows-1252 (Excel's CSV on Windows). Bytes that are none of these, or text with NUL
+    characters (a binary file named .csv), are an ExportError naming the file."""
+    if data.startswith(b"\xef\xbb\xbf"):
+        candidates = ["utf-8-sig"]
+    elif data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        candidates = ["utf-16"]
+    elif len(data) >= 4 and data[1::2].count(0) > 0.4 * (len(data) // 2):
+        candidates = ["utf-16-le"]
+    elif len(data) >= 4 and data[0::2].count(0) > 0.4 * (len(data) // 2):
+        candidates = ["utf-16-be"]
+    else:
+        candidates = ["utf-8", "cp1252"]
+    for encoding in candidates:
+        try:
+            text = data.decode(encoding)
+        except UnicodeDecodeError:
+            continue
+        if "\x00" in text:
+            break
+        return text, encoding
+    raise ExportError(f"{source}: not a CSV text file in UTF-8, UTF-16 or Windows-1252 "
+                      f"(export the responses from Google Forms as CSV)")
+
+
 def check_responses(paths: Sequence[str | Path], drawings: Iterable[str]) -> dict[str, Any]:
-    """Read every export in ``paths`` (in the order given) into one ``doodlewalk.responses/1`` document."""
+    """Read every export in ``paths`` (in the order given) into one ``doodlewalk.responses/1`` document.
+
+    An export that cannot be read or decoded is one problem (at line 0) and the others go on."""
     drawings = sorted(set(drawings))
     responses, problems = [], []
     for path in paths:
         try:
-            text = Path(path).read_text(encoding="utf-8-sig")
-        except (OSError, UnicodeDecodeError) as error:
-            raise ArtifactError(f"{path}: not a readable UTF-8 CSV file ({error})") from error
+            text, encoding = decode_export(Path(path).read_bytes(), str(path))
+        except OSError as error:
+            problems.append({"file": str(path), "line": 0, "reason": f"cannot be read ({error.strerror or error}); "
+                             "its responses are left out"})
+            continue
+        except ExportError as error:
+            problems.append({"file": str(path), "line": 0, "reason": f"{error}; its responses are left out"})
+            continue
+        if encoding not in ("utf-8", "utf-8-sig"):
+            log.info("%s: read as %s", path, encoding)
         good, bad = parse_responses(text, str(path), drawings)
         responses += good
         problems += bad
@@ -135,7 +203,7 @@ def check_responses_files(paths: Sequence[str | Path], drawings: Iterable[str], 
     """Check the exports, log every problem (file:line: reason), write the document atomically."""
     document = check_responses(paths, drawings)
     for problem in document["problems"]:
-        log.warning("%s:%d: %s (left out)", problem["file"], problem["line"], problem["reason"])
+        log.warning("%s: %s (left out)", where(problem), problem["reason"])
     log.info("%d response(s) kept from %d file(s), %d problem(s)", len(document["responses"]), len(paths),
              len(document["problems"]))
     write_json(output, document)

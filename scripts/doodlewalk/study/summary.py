@@ -22,6 +22,7 @@ import numpy as np
 from doodlewalk.formats.files import ArtifactError, figure_png, write_bytes
 from doodlewalk.study.plotting import pyplot
 from doodlewalk.study.questionnaire import is_positive, read_responses
+from doodlewalk.study.responses import where
 
 # What the paper reports about its 38 responses: (statement, question key, answers counted, count, total, percent).
 PAPER_PERCENTAGES = (
@@ -99,7 +100,7 @@ def percentages_markdown(rows: Sequence[Mapping[str, Any]], problems: Sequence[M
     if problems:
         lines.append("")
         lines.append(f"{len(problems)} row(s) were left out:")
-        lines += [f"- {p['file']}:{p['line']}: {p['reason']}" for p in problems]
+        lines += [f"- {where(p)}: {p['reason']}" for p in problems]
     return "\n".join(lines) + "\n"
 
 

@@ -140,3 +140,58 @@ def test_windows_line_endings_and_a_byte_order_mark_are_read(tmp_path):
     assert [r["line"] for r in document["responses"]] == [2, 4]
     assert [p["line"] for p in document["problems"]] == [3]
     assert document["responses"][0]["timestamp"] == "2019/11/12 9:49:37 AM GMT+1"
+
+
+# --------------------------------------------------------------------------------------
+# Encodings and what else lies in the responses folder (regressions: a UTF-16 or cp1252
+# export, or a folder named .csv, stopped the whole run, drawings included)
+# --------------------------------------------------------------------------------------
+
+ACCENTED = "Très content, ça marche"
+
+
+@pytest.mark.parametrize("encoding, bom", [("utf-8", b""), ("utf-8", b"\xef\xbb\xbf"), ("utf-16-le", b"\xff\xfe"),
+                                           ("utf-16-be", b"\xfe\xff"), ("utf-16-le", b""), ("cp1252", b"")])
+def test_an_export_in_any_common_encoding_is_read(tmp_path, encoding, bom):
+    path = tmp_path / "export.csv"
+    text = export_text([good_row(comment=ACCENTED), good_row("13_stick_figure_marker", comment="€ 5")])
+    path.write_bytes(bom + text.replace("\n", "\r\n").encode(encoding))
+    document = check_responses([path], DRAWINGS)
+    assert document["problems"] == []
+    assert [r["comments"] for r in document["responses"]] == [ACCENTED, "€ 5"]
+
+
+@pytest.mark.parametrize("data", [bytes(range(256)) * 4, b"\x89PNG\r\n\x1a\n" + b"\x00" * 64],
+                         ids=["random bytes", "an image named .csv"])
+def test_an_export_that_is_not_text_is_one_problem_and_the_others_are_read(tmp_path, data):
+    bad, good = tmp_path / "a_bad.csv", tmp_path / "b_good.csv"
+    bad.write_bytes(data)
+    good.write_text(export_text([good_row()]))
+    document = check_responses([bad, good], DRAWINGS)
+    assert len(document["responses"]) == 1
+    (problem,) = document["problems"]
+    assert problem["file"] == str(bad) and problem["line"] == 0 and "not a CSV text file" in problem["reason"]
+
+
+def test_an_unreadable_export_is_one_problem(tmp_path):
+    folder_named_csv = tmp_path / "x.csv"
+    folder_named_csv.mkdir()
+    document = check_responses([folder_named_csv], DRAWINGS)
+    assert document["problems"][0]["file"] == str(folder_named_csv) and "cannot be read" in document["problems"][0]["reason"]
+
+
+def test_the_folder_gives_its_csv_files_and_says_why_it_skips_the_rest(tmp_path):
+    from doodlewalk.study.responses import find_exports
+
+    (tmp_path / "one.csv").write_text("x")
+    (tmp_path / "TWO.CSV").write_text("x")
+    (tmp_path / "book.xlsx").write_bytes(b"PK")
+    (tmp_path / "dir.csv").mkdir()
+    (tmp_path / "gone.csv").symlink_to(tmp_path / "nowhere.csv")
+    (tmp_path / "README.md").write_text("notes")
+    (tmp_path / ".~lock.one.csv#").write_text("")
+    exports, skipped = find_exports(tmp_path)
+    assert exports == [str(tmp_path / "TWO.CSV"), str(tmp_path / "one.csv")]
+    assert {p.split("/")[-1]: r.split(" ")[0] for p, r in skipped.items()} == {
+        "book.xlsx": "not", "dir.csv": "a", "gone.csv": "not"}
+    assert find_exports(tmp_path / "missing") == ([], {})
