@@ -1,6 +1,7 @@
 # Everything that is not a rule: config validation, drawing discovery, input
 # functions and wildcard constraints.
 
+import shutil
 import sys
 from pathlib import Path
 
@@ -15,7 +16,13 @@ from doodlewalk.preview.drawings_table import read_table  # noqa: E402
 from doodlewalk.study.responses import find_exports  # noqa: E402
 from doodlewalk.settings import SettingsError  # noqa: E402
 from doodlewalk.workflow.config_check import check_config  # noqa: E402
-from doodlewalk.workflow.drawings import DrawingsError, check_apart, find_drawings  # noqa: E402
+from doodlewalk.workflow.drawings import (  # noqa: E402
+    DrawingsError,
+    check_apart,
+    find_drawings,
+    photo_sha256,
+    stale_results,
+)
 from doodlewalk.workflow.run_lock import claim_directory  # noqa: E402
 
 validate(config, "../schemas/config.schema.yaml")
@@ -45,6 +52,27 @@ except DrawingsError as error:
 
 for skipped_path, skipped_reason in SKIPPED.items():
     logger.warning(f"skipped {skipped_path}: {skipped_reason}")
+
+DRAWINGS_FOLDER = str(Path(config["drawings"]).resolve())
+
+
+def _record_or_none(path):
+    try:
+        return character_json.read(path)
+    except Exception:  # an unreadable record is not this run's to judge
+        return None
+
+
+# A drawing whose photo was deleted from the drawings folder: its results folder is pruned (and
+# said so at the end); in a dry run only said. Folders made from another drawings folder stay.
+PRUNED = {}
+if workflow.is_main_process:
+    _every_name = set(find_drawings(config["drawings"], [])[0])
+    for _folder, _why in stale_results("results", config["drawings"], _every_name, _record_or_none).items():
+        if not workflow.dryrun:
+            shutil.rmtree(_folder)
+        PRUNED[_folder] = _why
+        logger.warning(f"{'would remove' if workflow.dryrun else 'removed'} {_folder}/: {_why}")
 
 
 wildcard_constraints:
@@ -113,6 +141,11 @@ def photo_of(wildcards):
     return str(DRAWINGS[wildcards.drawing])
 
 
+def photo_fingerprint(wildcards):
+    """The SHA-256 of a drawing's photo (find_character's parameter: content, not clock)."""
+    return photo_sha256(DRAWINGS[wildcards.drawing])
+
+
 def accepted_drawings(wildcards):
     """Drawings whose photo holds a character (decided by the find_character checkpoint)."""
     accepted = []
@@ -155,6 +188,8 @@ def report_refused(log_path=None):
     refused = [row for row in read_table(table) if row["status"] == "refused"]
     for skipped_path, skipped_reason in SKIPPED.items():
         logger.warning(f"skipped {skipped_path}: {skipped_reason}")
+    for pruned_folder, pruned_reason in PRUNED.items():
+        logger.warning(f"removed {pruned_folder}/: {pruned_reason}")
     if refused:
         logger.warning(f"{len(refused)} drawing(s) refused (see results/drawings.tsv):")
         for row in refused:

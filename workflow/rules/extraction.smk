@@ -21,6 +21,9 @@ checkpoint find_character:
         runtime=5,
     params:
         settings=lookup(dpath="extraction", within=config),
+        # The photo's content: a changed photo is judged again whatever its modification time.
+        photo_sha256=photo_fingerprint,
+        drawings_folder=DRAWINGS_FOLDER,
     script:
         "../../scripts/find_character.py"
 

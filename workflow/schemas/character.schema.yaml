@@ -18,6 +18,18 @@ properties:
   source:
     description: The photo's file name in the drawings folder.
     type: string
+  source_sha256:
+    description: >
+      The SHA-256 of the photo's bytes when it was judged. The workflow passes it to the
+      checkpoint as a parameter, so a photo whose content changes is judged again whatever its
+      modification time (Snakemake's params rerun trigger).
+    type: string
+    pattern: "^[0-9a-f]{64}$"
+  source_folder:
+    description: >
+      The drawings folder the photo was in (absolute). A results folder whose record names the
+      run's drawings folder but whose photo is gone from it is pruned.
+    type: string
   settings:
     description: The extraction settings used (config section `extraction`).
     type: object

@@ -7,8 +7,10 @@ wildcards, is the ``{drawing}`` wildcard and the name of its results folder.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
+import shutil
 import unicodedata
 from pathlib import Path
 
@@ -102,6 +104,61 @@ def check_apart(folder: str | os.PathLike, workdir: str | os.PathLike = ".",
         if drawings in output.parents:
             raise DrawingsError(f"the drawings folder {folder} holds the workflow's {name}/ folder ({output}), "
                                 f"which the run writes; keep the photos in a folder of their own")
+
+
+_FINGERPRINTS: dict[tuple, str] = {}
+
+
+def photo_sha256(path: str | os.PathLike) -> str:
+    """The SHA-256 of a photo's bytes (hex). Remembered per process by the file's identity, size
+    and modification time, so the workflow's many evaluations of a job's parameters read each
+    photo once."""
+    path = Path(path)
+    status = path.stat()
+    key = (str(path.resolve()), status.st_ino, status.st_size, status.st_mtime_ns)
+    if key not in _FINGERPRINTS:
+        digest = hashlib.sha256()
+        with path.open("rb") as handle:
+            for block in iter(lambda: handle.read(1 << 20), b""):
+                digest.update(block)
+        _FINGERPRINTS[key] = digest.hexdigest()
+    return _FINGERPRINTS[key]
+
+
+def stale_results(results: str | os.PathLike, folder: str | os.PathLike, names: set[str],
+                  read_record) -> dict[str, str]:
+    """Results folders of drawings whose photo is gone: ``results/{drawing}/`` whose record
+    (``read_record(path)`` of its character.json, a dict, or None when unreadable) came from
+    ``folder`` but whose name is not among ``names`` (every drawing in the folder now). Folders
+    from another drawings folder (``make animate`` beside the study) are left alone. Returns
+    folder -> why it is stale."""
+    results, source = Path(results), str(Path(folder).resolve())
+    stale = {}
+    if not results.is_dir():
+        return stale
+    for record_path in sorted(results.glob("*/character.json")):
+        drawing = record_path.parent.name
+        if drawing in names:
+            continue
+        record = read_record(record_path)
+        if record and record.get("source_folder") == source:
+            stale[str(record_path.parent)] = f"its photo {record.get('source')} is no longer in {folder}"
+    return stale
+
+
+def prune_artifacts(folder: str | os.PathLike, keep: str = "character.json") -> list[str]:
+    """Remove every file and folder in one drawing's results folder but ``keep``: the artifacts
+    made from a photo that has since changed. Returns what was removed (names)."""
+    removed = []
+    for entry in sorted(Path(folder).iterdir()) if Path(folder).is_dir() else []:
+        if entry.name == keep:
+            continue
+        if entry.is_dir() and not entry.is_symlink():
+            shutil.rmtree(entry)
+        else:
+            entry.unlink()
+        removed.append(entry.name)
+    return removed
 
 
 def drawing_names(folder: str | Path) -> list[str]:

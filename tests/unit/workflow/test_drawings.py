@@ -6,7 +6,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from doodlewalk.workflow.drawings import NAME_PATTERN, DrawingsError, check_apart, drawing_name, find_drawings
+from doodlewalk.workflow.drawings import (NAME_PATTERN, DrawingsError, check_apart, drawing_name, find_drawings,
+                                         photo_sha256, prune_artifacts, stale_results)
 
 
 @pytest.mark.parametrize(
@@ -95,3 +96,46 @@ def test_a_link_into_results_counts_as_results(tmp_path):
     os.symlink(tmp_path / "results" / "cat", tmp_path / "photos")
     with pytest.raises(DrawingsError, match="lies inside the workflow's results/"):
         check_apart(tmp_path / "photos", tmp_path)
+
+
+def test_a_photos_fingerprint_follows_its_content_not_its_clock(tmp_path):
+    import hashlib
+
+    photo = tmp_path / "cat.png"
+    photo.write_bytes(b"first")
+    first = photo_sha256(photo)
+    assert first == hashlib.sha256(b"first").hexdigest()
+    os.utime(photo, (1_000_000_000, 1_000_000_000))
+    assert photo_sha256(photo) == first, "a touch alone changes nothing"
+    photo.write_bytes(b"other")
+    os.utime(photo, (900_000_000, 900_000_000))  # replaced by an older file
+    assert photo_sha256(photo) == hashlib.sha256(b"other").hexdigest()
+
+
+def test_stale_results_are_those_of_this_folders_deleted_photos_only(tmp_path):
+    import json
+
+    photos, results = tmp_path / "photos", tmp_path / "results"
+    photos.mkdir()
+    records = {"kept": str(photos.resolve()), "gone": str(photos.resolve()), "other_folder": "/elsewhere",
+               "old_record": None}
+    for name, source_folder in records.items():
+        (results / name).mkdir(parents=True)
+        record = {"status": "accepted", "source": f"{name}.png"}
+        if source_folder:
+            record["source_folder"] = source_folder
+        (results / name / "character.json").write_text(json.dumps(record))
+    (results / "study").mkdir()
+    stale = stale_results(results, photos, {"kept"}, lambda p: json.loads(p.read_text()))
+    assert stale == {str(results / "gone"): f"its photo gone.png is no longer in {photos}"}
+    assert stale_results(tmp_path / "none", photos, set(), lambda p: {}) == {}
+
+
+def test_pruning_keeps_the_record_and_removes_every_artifact(tmp_path):
+    folder = tmp_path / "cat"
+    (folder / "seed1").mkdir(parents=True)
+    for name in ("character.json", "mask.png", "cat.glb", "seed1/genome.npz"):
+        (folder / name).write_text("x")
+    assert prune_artifacts(folder) == ["cat.glb", "mask.png", "seed1"]
+    assert [p.name for p in folder.iterdir()] == ["character.json"]
+    assert prune_artifacts(tmp_path / "missing") == []
