@@ -50,7 +50,7 @@ def test_a_photo_replaced_by_an_older_different_file_is_judged_again(state):
     shutil.copy(state["second"], first)  # another drawing's pixels under the first one's name ...
     os.utime(first, LONG_AGO)  # ... with a modification time older than every result
     result = run(state)
-    assert "find_character" in result.stderr
+    assert "find_character" in result.stdout + result.stderr
     record = character_json.read(results / "character.json")
     assert record["source_sha256"] == photo_sha256(first)
     assert (results / "mask.png").read_bytes() != old_mask, "the character is made from the new photo"
@@ -66,7 +66,7 @@ def test_a_photo_replaced_by_an_unusable_file_leaves_its_refusal_and_nothing_els
     record = character_json.read(results / "character.json")
     assert record["status"] == "refused" and "not an image" in record["reason"]
     assert sorted(p.name for p in results.iterdir()) == ["character.json"]
-    assert f"{second.name}: not an image" in result.stderr, "the end of the run names the refusal"
+    assert f"{second.name}: not an image" in result.stdout + result.stderr, "the end of the run names the refusal"
 
 
 def test_a_deleted_photos_folder_is_pruned_and_another_folders_results_stay(state):
@@ -77,11 +77,14 @@ def test_a_deleted_photos_folder_is_pruned_and_another_folders_results_stay(stat
     character_json.write(results / "from_elsewhere" / "character.json", {**record, "source_folder": "/elsewhere"})
     state["second"].unlink()
     dry = snakemake(clone, "-n", "--configfile", state["config"].name)
-    assert dry.returncode == 0 and f"would remove results/{bad.SECOND_GOOD}/" in dry.stderr, dry.stderr[-3000:]
+    said = dry.stdout + dry.stderr
+    assert dry.returncode == 0 and f"would remove results/{bad.SECOND_GOOD}/" in said, said[-3000:]
     assert (results / bad.SECOND_GOOD).exists(), "a dry run removes nothing"
     result = run(state)
     assert not (results / bad.SECOND_GOOD).exists()
-    assert f"removed results/{bad.SECOND_GOOD}/: its photo {state['second'].name} is no longer in" in result.stderr
+    said = result.stdout + result.stderr
+    assert said.count(f"removed results/{bad.SECOND_GOOD}/: its photo {state['second'].name} is no longer in") == 2, (
+        "said when it is removed, and again at the end of the run")
     assert (results / "from_elsewhere" / "mask.png").exists() and (results / bad.GOOD / "mask.png").exists()
     table = (results / "drawings.tsv").read_text(encoding="utf-8")
     assert bad.SECOND_GOOD not in table and bad.GOOD in table
