@@ -52,6 +52,11 @@ except DrawingsError as error:
 
 for skipped_path, skipped_reason in SKIPPED.items():
     logger.warning(f"skipped {skipped_path}: {skipped_reason}")
+if not DRAWINGS and workflow.is_main_process:
+    logger.warning(
+        f"no drawings in {config['drawings']}: doodlewalk reads the .png, .jpg and .jpeg files directly in it"
+        + (f" ({len(SKIPPED)} other file(s) skipped, see above)" if SKIPPED else "")
+    )
 
 DRAWINGS_FOLDER = str(Path(config["drawings"]).resolve())
 

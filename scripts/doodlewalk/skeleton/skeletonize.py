@@ -163,4 +163,9 @@ def skeletonize(mask: np.ndarray, settings: SkeletonSettings = SkeletonSettings(
     pts, bones = merge_short_bones(mask, pts, bones, min_len, settings.min_inside)
     pts, bones = repair_outside(mask, pts, bones, settings.min_inside)
     bones = collapse_outside_stubs(mask, pts, bones, min_len, settings.min_inside)
+    if len(bones) > settings.max_bones:
+        # The splits that keep bones inside the silhouette come after the cap, and one limb is
+        # never dropped: say so rather than exceed the cap in silence.
+        log.warning("%s: %d bones, over skeleton.max_bones (%d): the bones split to stay inside the body "
+                    "are kept", drawing_name, len(bones), settings.max_bones)
     return skeleton_document(mask, settings, drawing_name, pts, bones, dist, frame)

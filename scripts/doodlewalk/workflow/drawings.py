@@ -11,11 +11,18 @@ import hashlib
 import os
 import re
 import shutil
+import stat
 import unicodedata
 from pathlib import Path
 
 PHOTO_SUFFIXES = (".png", ".jpg", ".jpeg")
 NAME_PATTERN = r"[a-z0-9][a-z0-9_-]*"
+MAX_NAME_LENGTH = 80
+"""Longest drawing name: a longer one is cut and given a hash of the whole, so every path the
+workflow makes from it (``benchmarks/evolve_controller/{drawing}/seed1.tsv``, a checkpoint file
+named after it) stays well under the file system's 255-byte limit."""
+# Pictures in formats a phone or an editor saves that the workflow does not read: skipped, with a hint.
+OTHER_IMAGE_SUFFIXES = (".webp", ".heic", ".heif", ".avif", ".tif", ".tiff", ".gif", ".bmp", ".svg")
 
 
 class DrawingsError(ValueError):
@@ -32,8 +39,11 @@ def drawing_name(filename: str) -> str:
     stem = Path(filename).stem
     ascii_stem = unicodedata.normalize("NFKD", stem).encode("ascii", "ignore").decode("ascii").lower()
     safe = re.sub(r"[^a-z0-9_-]+", "_", ascii_stem).strip("_-")
-    safe = re.sub(r"^[_-]+", "", safe)
-    return safe or "drawing"
+    safe = re.sub(r"^[_-]+", "", safe) or "drawing"
+    if len(safe) > MAX_NAME_LENGTH:
+        digest = hashlib.sha256(stem.encode("utf-8", "surrogateescape")).hexdigest()[:8]
+        safe = safe[:MAX_NAME_LENGTH - 9].rstrip("_-") + "-" + digest
+    return safe
 
 
 def is_photo_name(filename: str) -> bool:
@@ -61,15 +71,31 @@ def find_drawings(
     problems = []
     skipped: dict[str, str] = {}
     for entry in sorted(os.listdir(folder)):
-        if not is_photo_name(entry):
-            continue
         path = folder / entry
+        if not is_photo_name(entry):
+            if not entry.startswith(".") and entry.lower().endswith(OTHER_IMAGE_SUFFIXES):
+                skipped[str(path)] = (f"a {Path(entry).suffix.lower()} file; doodlewalk reads .png, .jpg and .jpeg: "
+                                      "save the photo as one of those")
+            continue
         if path.is_symlink():
-            target = path.resolve()
+            try:
+                target = path.resolve(strict=True)
+            except (OSError, RuntimeError) as error:
+                skipped[str(path)] = f"a broken link or a link loop ({error.__class__.__name__}); copy the file in instead"
+                continue
             if root not in target.parents:
                 skipped[str(path)] = f"a link to {target}, outside the drawings folder; copy the file in instead"
                 continue
-        if not path.is_file():
+        try:
+            kind = path.stat().st_mode
+        except OSError as error:
+            skipped[str(path)] = f"cannot be looked at ({error.strerror})"
+            continue
+        if stat.S_ISDIR(kind):
+            skipped[str(path)] = "a folder, not a photo"
+            continue
+        if not stat.S_ISREG(kind):
+            skipped[str(path)] = "not a regular file (a pipe, a socket or a device)"
             continue
         name = drawing_name(entry)
         if name in found:

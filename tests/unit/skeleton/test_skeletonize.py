@@ -130,11 +130,14 @@ def test_max_bones_is_respected():
     assert tips(skeleton) >= 4
 
 
-def test_inside_wins_over_max_bones():
-    """A wavy worm cannot be 3 straight bones inside its body: it gets more, all inside."""
+def test_inside_wins_over_max_bones(caplog):
+    """A wavy worm cannot be 3 straight bones inside its body: it gets more, all inside, and says so."""
     mask = worm()
-    skeleton = skeletonize(mask, SkeletonSettings(max_bones=3), "worm")
+    with caplog.at_level("WARNING"):
+        skeleton = skeletonize(mask, SkeletonSettings(max_bones=3), "worm")
     assert_valid(skeleton, mask)
+    assert len(skeleton["bones"]) > 3
+    assert f"worm: {len(skeleton['bones'])} bones, over skeleton.max_bones (3)" in caplog.text
 
 
 strokes = st.lists(

@@ -36,7 +36,7 @@ def test_finds_photos_of_any_case_and_ignores_other_files(tmp_path):
         (tmp_path / name).write_bytes(b"x")
     found, skipped = find_drawings(tmp_path)
     assert list(found) == ["a", "b", "c"]
-    assert skipped == {}
+    assert list(skipped) == [str(tmp_path / "d.gif")], "a picture in a format not read is named; other files are not"
 
 
 def test_two_files_with_one_name_are_an_error_naming_both(tmp_path):
@@ -139,3 +139,39 @@ def test_pruning_keeps_the_record_and_removes_every_artifact(tmp_path):
     assert prune_artifacts(folder) == ["cat.glb", "mask.png", "seed1"]
     assert [p.name for p in folder.iterdir()] == ["character.json"]
     assert prune_artifacts(tmp_path / "missing") == []
+
+
+@given(st.text(min_size=1, max_size=300))
+def test_every_name_is_short_enough_for_every_path_made_from_it(stem):
+    import re
+
+    name = drawing_name(stem + ".png")
+    assert re.fullmatch(NAME_PATTERN, name) and len(name) <= 80
+
+
+def test_long_names_are_cut_and_stay_distinct():
+    a, b = drawing_name("a" * 250 + "1.png"), drawing_name("a" * 250 + "2.png")
+    assert len(a) == len(b) == 80 and a != b and a.startswith("a" * 60)
+    assert drawing_name("b" * 80 + ".png") == "b" * 80, "a name at the limit is kept"
+
+
+def test_every_kind_of_entry_is_a_drawing_or_skipped_with_a_reason(tmp_path):
+    (tmp_path / "good.png").write_bytes(b"x")
+    (tmp_path / "folder.png").mkdir()
+    os.mkfifo(tmp_path / "pipe.jpg")
+    (tmp_path / "loop.png").symlink_to(tmp_path / "loop.png")
+    (tmp_path / "dangling.jpg").symlink_to(tmp_path / "nowhere.jpg")
+    (tmp_path / "phone.HEIC").write_bytes(b"x")
+    (tmp_path / "scan.tif").write_bytes(b"x")
+    (tmp_path / "notes.txt").write_text("not a picture: passed over")
+    (tmp_path / "tab\tname.png").write_bytes(b"x")
+    found, skipped = find_drawings(tmp_path)
+    assert sorted(found) == ["good", "tab_name"]
+    reasons = {os.path.basename(path): reason for path, reason in skipped.items()}
+    assert reasons["folder.png"] == "a folder, not a photo"
+    assert reasons["pipe.jpg"].startswith("not a regular file")
+    assert reasons["loop.png"].startswith("a broken link or a link loop")
+    assert reasons["dangling.jpg"].startswith("a broken link or a link loop")
+    assert reasons["phone.HEIC"].startswith("a .heic file; doodlewalk reads .png, .jpg and .jpeg")
+    assert reasons["scan.tif"].startswith("a .tif file")
+    assert "notes.txt" not in reasons
