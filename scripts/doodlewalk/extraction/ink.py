@@ -28,8 +28,16 @@ def paper_tint(rgb: np.ndarray) -> np.ndarray:
 
 
 def whiteness(rgb: np.ndarray, tint: np.ndarray) -> np.ndarray:
-    """``min_c(rgb_c / tint_c)``: high on paper, low on ink of any colour (yellow's blue is low)."""
-    return np.min(rgb / tint, axis=2)
+    """``min_c(rgb_c / tint_c)``: high on paper, low on ink of any colour (yellow's blue is low).
+
+    Only over the channels the paper has (a tint of at least a tenth of its largest): a page of a
+    saturated colour (pure red paper has no green or blue) would otherwise divide by zero, and
+    every pixel would be as dark as ink in the channels the paper lacks."""
+    tint = np.asarray(tint, dtype=np.float32)
+    present = tint >= 0.1 * float(tint.max()) if float(tint.max()) > 0 else np.ones(3, dtype=bool)
+    if present.all():
+        return np.min(rgb / tint, axis=2)
+    return np.min(rgb[:, :, present] / tint[present], axis=2)
 
 
 def paper_level(white: np.ndarray, window_px: int) -> np.ndarray:

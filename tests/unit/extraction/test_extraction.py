@@ -266,3 +266,30 @@ def test_an_unforeseen_error_on_one_photo_refuses_it_naming_the_file(tmp_path, m
     character_json.write(tmp_path / "character.json", record)  # a valid record (write validates)
     assert not character_json.is_accepted(tmp_path / "character.json")
     assert "Traceback" in caplog.text or any(r.exc_info for r in caplog.records)
+
+
+def figure_on_page(page_rgb, ink_rgb=(20, 20, 20), size=(480, 640)):
+    """A thick stick figure in ``ink_rgb`` on a page of ``page_rgb`` filling the photo; and its box."""
+    rows, cols = size
+    image = np.zeros((rows, cols, 3), np.uint8)
+    image[:] = page_rgb
+    ink = tuple(int(c) for c in ink_rgb)
+    cv2.circle(image, (320, 130), 40, ink, 12)
+    for a, b in [((320, 170), (320, 300)), ((320, 300), (260, 400)), ((320, 300), (380, 400)),
+                 ((320, 210), (250, 250)), ((320, 210), (390, 250))]:
+        cv2.line(image, a, b, ink, 12)
+    return image, (244, 84, 397, 407)
+
+
+@pytest.mark.parametrize("page", [(255, 0, 0), (0, 0, 255), (0, 200, 0), (255, 255, 0), (250, 245, 235)],
+                         ids=["pure red", "pure blue", "green", "yellow", "off-white"])
+def test_a_page_of_any_hue_gives_its_character(tmp_path, page):
+    # Regression: a page colour with a channel at 0 divided by zero in whiteness(), and the photo
+    # was refused as dark or blank.
+    image, (x0, y0, x1, y1) = figure_on_page(page)
+    photo = tmp_path / "page.png"
+    Image.fromarray(image).save(photo)
+    record = find_character(photo, ExtractionSettings())
+    assert record["status"] == "accepted", record["reason"]
+    bx0, by0, bx1, by1 = record["character"]["bbox"]
+    assert abs(bx0 - x0) < 15 and abs(by0 - y0) < 15 and abs(bx1 - x1) < 15 and abs(by1 - y1) < 15, record["character"]
