@@ -12,7 +12,9 @@ the pixel frame of the upright picture.
 from __future__ import annotations
 
 import os
+import struct
 import warnings
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -56,6 +58,11 @@ for _name in ("chunk_tEXt", "chunk_zTXt", "chunk_iTXt"):
 # pixels is transparent (alpha below 128); scans saved as RGBA often have an
 # alpha that is opaque, or nearly so, everywhere.
 MIN_TRANSPARENT_FRACTION = 0.01
+
+
+# What Pillow's parsers raise on damaged bytes besides OSError (a truncated IHDR is a ValueError,
+# a bad chunk order a SyntaxError, a short segment a struct.error or an IndexError).
+DECODER_ERRORS = (SyntaxError, ValueError, EOFError, struct.error, IndexError, zlib.error)
 
 
 class PhotoError(ValueError):
@@ -149,6 +156,8 @@ def open_photo(path: str | os.PathLike, limits: PhotoLimits = PhotoLimits(), max
         raise PhotoError(f"{name}: refused as a decompression bomb ({error})") from error
     except OSError as error:
         raise PhotoError(f"{name}: cannot be read as an image ({error})") from error
+    except DECODER_ERRORS as error:  # a header Pillow's parsers choke on (found by the fuzz test)
+        raise PhotoError(f"{name}: the image's header is damaged ({type(error).__name__}: {error})") from error
     with image:
         width, height = image.size
         megapixels = width * height / 1e6
@@ -181,7 +190,7 @@ def open_photo(path: str | os.PathLike, limits: PhotoLimits = PhotoLimits(), max
             upright = ImageOps.exif_transpose(image) if orientation != 1 else image
             mode = image.mode
             rgb, alpha = _to_rgb_alpha(upright)
-        except (OSError, SyntaxError, ValueError, EOFError) as error:
+        except (OSError, *DECODER_ERRORS) as error:
             raise PhotoError(f"{name}: the image data is damaged or truncated ({error})") from error
         file_format = image.format
     return Photo(
