@@ -69,8 +69,8 @@ extraction:
   min_side_px: 64
 
 skeleton:
-  # As in the paper: Gaussian-blurred downsampling to this size (the
-  # character's longer side, in pixels), then thinning.
+  # The paper's Gaussian-blurred downsampling, to this size (the character's
+  # longer side, in pixels; the paper gives none), then thinning.
   working_size: 256
   blur_sigma: 1.0
   # Terminal branches protruding less than this times the local radius are
@@ -100,7 +100,7 @@ skeleton:
   character_height_m: 1.0
 
 mesh:
-  # As in the paper: the outline by marching squares (on the mask reduced so
+  # The paper's method: the outline by marching squares (on the mask reduced so
   # the character's longer side is this many pixels), ...
   working_size: 768
   # ... specks and pinholes smaller than this (fraction of the height squared)
@@ -125,7 +125,8 @@ mesh:
 seeds: [1, 2, 3, 4, 5]
 
 physics:
-  # 60 steps per second under normal gravity, as in the paper.
+  # 60 steps per second under normal gravity (Box2D's recommended rate; the
+  # paper, on another engine, gives none).
   steps_per_second: 60
   gravity_m_s2: 9.81
   velocity_iterations: 8
@@ -170,7 +171,7 @@ evolution:
   generations: 40
   seconds: 15.0
   control_every: 1
-  # Extra clock input (Hz); 0 keeps the paper's network.
+  # Extra clock input (Hz); 0: none, as the paper's network has none.
   clock_hz: 1.0
   # Fitness = |horizontal distance| x exp(-pose_weight x D), D the mean pose
   # deviation (root turn + mean joint angle, radians) over the run.

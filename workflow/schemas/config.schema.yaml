@@ -332,7 +332,7 @@ properties:
   physics:
     type: object
     additionalProperties: false
-    description: The creature in Box2D (doodlewalk.physics); the same constants for every joint, as in the paper.
+    description: The creature in Box2D (doodlewalk.physics); the same constants for every limb joint, as in the paper (the trunk's joints have their own span).
     default: {}
     properties:
       steps_per_second:
@@ -467,7 +467,7 @@ properties:
       clock_hz:
         type: number
         minimum: 0
-        description: Frequency of an extra clock input (sin, cos), in Hz; 0 turns it off, as in the paper.
+        description: Frequency of an extra clock input (sin, cos), in Hz; 0 turns it off (the paper's network has no clock).
         default: 1.0
       pose_weight:
         type: number

@@ -44,7 +44,7 @@ Joints
     ``motor_max_speed_rad_s``, with a maximum torque proportional to the child bone's length:
     ``motor_torque`` x (the creature's weight in newtons) x (bone length in metres), so every
     drawing, heavy or light, gets motors of the same relative strength. All other constants
-    are the same for every joint, as in the paper.
+    are the same for every limb joint, as in the paper; the trunk's joints get their own span.
 
 Blob
     A one-bone creature has no joint. It gets one *virtual* joint instead: a motor between the
@@ -54,12 +54,14 @@ Blob
     not apply to a blob (rolling is its way of walking); the pose term uses its root angle
     wrapped to [-pi, pi].
 
-Controller (the paper's network)
+Controller (after the paper's network)
     A feed-forward network evaluated every ``control_every`` physics steps (1: every step).
     Inputs: every joint angle relative to the drawn pose (rad), the root bone's angle
     relative to its start (rad), its height above its start (m), its velocity (vx, vy in m/s)
     and angular velocity (rad/s), a clock (sin, cos of 2 pi ``clock_hz`` t; 1 Hz by default,
-    0 for the paper's network without it), and a constant 1 (bias). One hidden tanh layer as wide as the output. Outputs:
+    0 for none, as the paper's network has none), and a constant 1 (bias); the paper's inputs are
+    the joint angles and the body's pose, the height and velocities are doodlewalk's. One hidden
+    layer as wide as the output, tanh (the paper names no activation). Outputs:
     tanh, times ``motor_max_speed_rad_s``: the desired joint speeds (``motor_control: speed``, the
     paper's); or, with ``motor_control: angle`` (the default), target joint angles as a share of
     each joint's span, which the motor turns towards at ``angle_gain_per_s`` x the angle still to
