@@ -27,11 +27,17 @@ def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
                 main: Callable[[Sequence[str]], int | None]) -> None:
     """Run a stage script's ``run`` under Snakemake, or its ``main`` when executed as a program."""
     snakemake = script_globals.get("snakemake")
-    if snakemake is not None:
-        log_to(snakemake.log[0] if len(snakemake.log) else None)
-        run(snakemake)
-    elif script_globals.get("__name__") == "__main__":
-        sys.exit(main(sys.argv[1:]) or 0)
+    try:
+        if snakemake is not None:
+            log_to(snakemake.log[0] if len(snakemake.log) else None)
+            run(snakemake)
+        elif script_globals.get("__name__") == "__main__":
+            sys.exit(main(sys.argv[1:]) or 0)
+    except KeyboardInterrupt:
+        # Ctrl-C: one line in the log, no traceback (the outputs are written atomically, so none
+        # is half-written), and the shell's status for an interrupt.
+        logging.getLogger("doodlewalk").warning("interrupted (Ctrl-C): run the same command again to go on")
+        sys.exit(130)
 
 def add_settings_options(parser: argparse.ArgumentParser, settings_class: type) -> None:
     """One option per field of ``settings_class``, typed and defaulted by the field's default.

@@ -1,7 +1,9 @@
-"""A stage's settings as command-line options: every field, its type and default, None as a number."""
+"""The stage scripts' entry point: settings as command-line options (every field, its type and default, None as a number), an interrupt."""
 
 import argparse
 import dataclasses
+
+import pytest
 
 from doodlewalk.workflow.cli import add_settings_options, settings_from_options
 
@@ -28,3 +30,16 @@ def test_options_are_typed_by_their_defaults_and_none_takes_a_number():
     assert parse(["--min-area", "2", "--rounds", "7", "--mode", "slow", "--seconds", "4.5"]) == \
         Example(min_area=2.0, rounds=7, mode="slow", seconds=4.5)
     assert isinstance(parse(["--min-area", "2"]).min_area, float)
+
+
+def test_an_interrupted_stage_says_so_in_one_line_and_exits_130(capsys, caplog):
+    from doodlewalk.workflow.cli import stage_entry
+
+    def interrupted(argv):
+        raise KeyboardInterrupt
+
+    with caplog.at_level("WARNING"), pytest.raises(SystemExit) as exit_:
+        stage_entry({"__name__": "__main__"}, lambda snakemake: None, interrupted)
+    assert exit_.value.code == 130
+    assert [r.getMessage() for r in caplog.records] == ["interrupted (Ctrl-C): run the same command again to go on"]
+    assert "Traceback" not in capsys.readouterr().err
