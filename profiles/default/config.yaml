@@ -9,3 +9,11 @@
 # atomically, so an incomplete mark never sits on a file that looks finished,
 # and an evolution resumes from its checkpoint.
 rerun-incomplete: true
+
+# While every core is busy, Snakemake re-selects jobs each time its submission
+# rate limit's timespan passes (default 100 jobs per 1 s): each pass resets the
+# params and resources of every ready job and stats all their inputs, which in
+# a full run kept the main process at about 30 % of a core, taken from the
+# evolutions on a 2-core machine. A finished job triggers a selection at once,
+# so a long timespan delays nothing; it only stops the polling.
+max-jobs-per-timespan: "1000/60s"
