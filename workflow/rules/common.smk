@@ -53,9 +53,10 @@ except DrawingsError as error:
 for skipped_path, skipped_reason in SKIPPED.items():
     logger.warning(f"skipped {skipped_path}: {skipped_reason}")
 if not DRAWINGS and workflow.is_main_process:
+    _skipped_note = f" ({len(SKIPPED)} other file(s) skipped, see above)" if SKIPPED else ""
     logger.warning(
-        f"no drawings in {config['drawings']}: doodlewalk reads the .png, .jpg and .jpeg files directly in it"
-        + (f" ({len(SKIPPED)} other file(s) skipped, see above)" if SKIPPED else "")
+        f"no drawings in {config['drawings']}: doodlewalk reads the .png, .jpg "
+        f"and .jpeg files directly in it{_skipped_note}"
     )
 
 DRAWINGS_FOLDER = str(Path(config["drawings"]).resolve())
@@ -73,7 +74,9 @@ def _record_or_none(path):
 PRUNED = {}
 if workflow.is_main_process:
     _every_name = set(find_drawings(config["drawings"], [])[0])
-    for _folder, _why in stale_results("results", config["drawings"], _every_name, _record_or_none).items():
+    for _folder, _why in stale_results(
+        "results", config["drawings"], _every_name, _record_or_none
+    ).items():
         if not workflow.dryrun:
             shutil.rmtree(_folder)
         PRUNED[_folder] = _why
@@ -199,8 +202,9 @@ def report_refused(log_path=None):
         logger.warning(f"{len(refused)} drawing(s) refused (see results/drawings.tsv):")
         for row in refused:
             # A reason names its file already ("cat.png: a blank page"); the name is not said twice.
-            reason = row["reason"]
-            logger.warning(f"  {reason if reason.startswith(row['source'] + ':') else row['source'] + ': ' + reason}")
+            reason, source = row["reason"], row["source"]
+            named = reason.startswith(f"{source}:")
+            logger.warning(f"  {reason}" if named else f"  {source}: {reason}")
 
 
 onsuccess:
