@@ -20,6 +20,7 @@ from doodlewalk.workflow.drawings import (  # noqa: E402
     DrawingsError,
     check_apart,
     find_drawings,
+    folder_key,
     photo_sha256,
     stale_results,
 )
@@ -59,7 +60,7 @@ if not DRAWINGS and workflow.is_main_process:
         f"and .jpeg files directly in it{_skipped_note}"
     )
 
-DRAWINGS_FOLDER = str(Path(config["drawings"]).resolve())
+DRAWINGS_FOLDER = folder_key(config["drawings"])
 
 
 def _record_or_none(path):

@@ -27,8 +27,9 @@ properties:
     pattern: "^[0-9a-f]{64}$"
   source_folder:
     description: >
-      The drawings folder the photo was in (absolute). A results folder whose record names the
-      run's drawings folder but whose photo is gone from it is pruned.
+      The drawings folder the photo was in: relative to the workflow's working directory when
+      inside it, else absolute. A results folder whose record names the run's drawings folder
+      but whose photo is gone from it is pruned.
     type: string
   settings:
     description: The extraction settings used (config section `extraction`).

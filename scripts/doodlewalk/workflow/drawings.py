@@ -151,14 +151,22 @@ def photo_sha256(path: str | os.PathLike) -> str:
     return _FINGERPRINTS[key]
 
 
+def folder_key(folder: str | os.PathLike, workdir: str | os.PathLike = ".") -> str:
+    """How a character record names its drawings folder: relative to the working directory when
+    inside it (so two copies of the workflow in different places write the same bytes), else
+    absolute."""
+    path, base = Path(folder).resolve(), Path(workdir).resolve()
+    return path.relative_to(base).as_posix() if path == base or base in path.parents else path.as_posix()
+
+
 def stale_results(results: str | os.PathLike, folder: str | os.PathLike, names: set[str],
-                  read_record) -> dict[str, str]:
+                  read_record, workdir: str | os.PathLike = ".") -> dict[str, str]:
     """Results folders of drawings whose photo is gone: ``results/{drawing}/`` whose record
     (``read_record(path)`` of its character.json, a dict, or None when unreadable) came from
-    ``folder`` but whose name is not among ``names`` (every drawing in the folder now). Folders
-    from another drawings folder (``make animate`` beside the study) are left alone. Returns
-    folder -> why it is stale."""
-    results, source = Path(results), str(Path(folder).resolve())
+    ``folder`` (its ``source_folder``, see :func:`folder_key`) but whose name is not among
+    ``names`` (every drawing in the folder now). Folders from another drawings folder (``make
+    animate`` beside the study) are left alone. Returns folder -> why it is stale."""
+    results, source = Path(results), folder_key(folder, workdir)
     stale = {}
     if not results.is_dir():
         return stale

@@ -117,8 +117,7 @@ def test_stale_results_are_those_of_this_folders_deleted_photos_only(tmp_path):
 
     photos, results = tmp_path / "photos", tmp_path / "results"
     photos.mkdir()
-    records = {"kept": str(photos.resolve()), "gone": str(photos.resolve()), "other_folder": "/elsewhere",
-               "old_record": None}
+    records = {"kept": "photos", "gone": "photos", "other_folder": "/elsewhere", "old_record": None}
     for name, source_folder in records.items():
         (results / name).mkdir(parents=True)
         record = {"status": "accepted", "source": f"{name}.png"}
@@ -126,9 +125,18 @@ def test_stale_results_are_those_of_this_folders_deleted_photos_only(tmp_path):
             record["source_folder"] = source_folder
         (results / name / "character.json").write_text(json.dumps(record))
     (results / "study").mkdir()
-    stale = stale_results(results, photos, {"kept"}, lambda p: json.loads(p.read_text()))
+    stale = stale_results(results, photos, {"kept"}, lambda p: json.loads(p.read_text()), workdir=tmp_path)
     assert stale == {str(results / "gone"): f"its photo gone.png is no longer in {photos}"}
     assert stale_results(tmp_path / "none", photos, set(), lambda p: {}) == {}
+
+
+def test_a_records_drawings_folder_is_relative_inside_the_working_directory(tmp_path):
+    from doodlewalk.workflow.drawings import folder_key
+
+    (tmp_path / "study" / "drawings").mkdir(parents=True)
+    assert folder_key(tmp_path / "study" / "drawings", tmp_path) == "study/drawings"
+    assert folder_key(tmp_path / "study" / "../study/drawings", tmp_path) == "study/drawings"
+    assert folder_key(tmp_path, tmp_path / "study") == tmp_path.resolve().as_posix()
 
 
 def test_pruning_keeps_the_record_and_removes_every_artifact(tmp_path):
