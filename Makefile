@@ -50,10 +50,10 @@ reference:
 	mkdir -p study/reference
 	cp results/study/*.png results/study/*.md results/study/*.csv study/reference/
 	# The previews of Figure 8's example drawings (named in its log).
-	for name in $$(sed -n 's/^INFO [A-Za-z ]*: \([a-z0-9][a-z0-9_-]*\) (.*/\1/p' \
+	for name in $$(sed -n 's/.*INFO plot_satisfaction_examples: [A-Za-z ]*: \([a-z0-9][a-z0-9_-]*\) (.*/\1/p' \
 	    logs/plot_satisfaction_examples/plot_satisfaction_examples.log 2>/dev/null); do \
 	  cp results/$$name/preview.gif study/reference/$$name.gif; done
-	{ echo "commit: $$(git rev-parse HEAD)$$(git diff --quiet || echo ' (with uncommitted changes)')"; \
+	{ echo "commit: $$(git rev-parse HEAD)$$(git diff --quiet -- . ':!study/reference' || echo ' (with uncommitted changes)')"; \
 	  echo "date: $$(date -u +%Y-%m-%dT%H:%MZ)"; \
 	  echo "config: config/config.yaml"; \
 	  test -f results/reproduce_time.txt && grep -E "Elapsed|Maximum resident" results/reproduce_time.txt; \
