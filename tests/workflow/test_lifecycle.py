@@ -4,7 +4,7 @@ One fresh copy of the workflow and two corpus drawings, run with a tiny evolutio
 between runs as a user would. Each step checks what the next run redid and what it left in
 ``results/``: a changed photo is judged again whatever its modification time, a photo that became
 unusable leaves its record and nothing else, a deleted photo's folder is pruned and said so (a dry
-run only says so), and the folders made from another drawings folder are never touched.
+run removes nothing), and the folders made from another drawings folder are never touched.
 (Regressions: the first gave "Nothing to be done" and kept the old character; the second kept 12
 old artifacts beside the refusal; the third kept the folder, and all were published with it.)
 """
@@ -77,8 +77,8 @@ def test_a_deleted_photos_folder_is_pruned_and_another_folders_results_stay(stat
     character_json.write(results / "from_elsewhere" / "character.json", {**record, "source_folder": "/elsewhere"})
     state["second"].unlink()
     dry = snakemake(clone, "-n", "--configfile", state["config"].name)
-    said = dry.stdout + dry.stderr
-    assert dry.returncode == 0 and f"would remove results/{bad.SECOND_GOOD}/" in said, said[-3000:]
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    # Regression: pruning while the Snakefile was parsed removed the folder in a dry run too.
     assert (results / bad.SECOND_GOOD).exists(), "a dry run removes nothing"
     result = run(state)
     assert not (results / bad.SECOND_GOOD).exists()

@@ -70,18 +70,23 @@ def _record_or_none(path):
         return None
 
 
-# A drawing whose photo was deleted from the drawings folder: its results folder is pruned (and
-# said so at the end); in a dry run only said. Folders made from another drawings folder stay.
+# A drawing whose photo was deleted from the drawings folder: its results folder is pruned when the
+# run starts (onstart: never in a dry run, a lint or a report) and said so again at its end.
+# Folders made from another drawings folder stay.
 PRUNED = {}
 if workflow.is_main_process:
     _every_name = set(find_drawings(config["drawings"], [])[0])
-    for _folder, _why in stale_results(
-        "results", config["drawings"], _every_name, _record_or_none
-    ).items():
-        if not workflow.dryrun:
-            shutil.rmtree(_folder)
-        PRUNED[_folder] = _why
-        logger.warning(f"{'would remove' if workflow.dryrun else 'removed'} {_folder}/: {_why}")
+    PRUNED = stale_results("results", config["drawings"], _every_name, _record_or_none)
+
+
+def prune_stale_results():
+    for pruned_folder, pruned_reason in PRUNED.items():
+        shutil.rmtree(pruned_folder, ignore_errors=True)
+        logger.warning(f"removed {pruned_folder}/: {pruned_reason}")
+
+
+onstart:
+    prune_stale_results()
 
 
 wildcard_constraints:
