@@ -48,6 +48,9 @@ if workflow.is_main_process:
 try:
     check_apart(config["drawings"])
     DRAWINGS, SKIPPED = find_drawings(config["drawings"], config["select"])
+    # Every drawing in the folder, whatever `select` says: a questionnaire row may be about any
+    # of them, and only a photo gone from the folder makes its results stale.
+    ALL_DRAWING_NAMES = sorted(find_drawings(config["drawings"], [])[0])
 except DrawingsError as error:
     raise WorkflowError(f"drawings folder: {error}")
 
@@ -75,8 +78,7 @@ def _record_or_none(path):
 # Folders made from another drawings folder stay.
 PRUNED = {}
 if workflow.is_main_process:
-    _every_name = set(find_drawings(config["drawings"], [])[0])
-    PRUNED = stale_results("results", config["drawings"], _every_name, _record_or_none)
+    PRUNED = stale_results("results", config["drawings"], set(ALL_DRAWING_NAMES), _record_or_none)
 
 
 def prune_stale_results():
@@ -220,12 +222,6 @@ onsuccess:
 # ---- The study (workflow/rules/study.smk) ----
 
 STUDY = config["study"]
-
-# Every drawing in the folder, whatever `select` says: a questionnaire row may be about any of them.
-try:
-    ALL_DRAWING_NAMES = sorted(find_drawings(config["drawings"], [])[0])
-except DrawingsError as error:
-    raise WorkflowError(f"drawings folder: {error}")
 
 # The paper's stage groups, by the rules whose benchmark files give their times.
 TIMED_RULES = [
