@@ -129,7 +129,12 @@ physics:
   # paper, on another engine, gives none).
   steps_per_second: 60
   gravity_m_s2: 9.81
-  velocity_iterations: 8
+  # Box2D's solver iterations per step. Box2D suggests 8 velocity iterations,
+  # but on a chain of light limbs jointed to a heavy trunk they do not converge:
+  # the joints sag though every motor holds, and 18 of 31 limbed corpus
+  # drawings fell over from their drawn pose; with 50, 6 fall (those drawn off
+  # balance), for 25 % more time per step (tests/benchmarks/bench_standing.py).
+  velocity_iterations: 50
   position_iterations: 3
   density_kg_m2: 1.0
   friction: 0.8

@@ -214,7 +214,7 @@ class PhysicsSettings:
 
     steps_per_second: int = 60
     gravity_m_s2: float = 9.81
-    velocity_iterations: int = 8
+    velocity_iterations: int = 50
     position_iterations: int = 3
     density_kg_m2: float = 1.0
     friction: float = 0.8

@@ -349,8 +349,8 @@ properties:
       velocity_iterations:
         type: integer
         minimum: 1
-        description: Box2D velocity iterations per step.
-        default: 8
+        description: Box2D velocity iterations per step (Box2D suggests 8; a creature's chain of light limbs on a heavy trunk needs about 50 to hold its pose, tests/benchmarks/bench_standing.py).
+        default: 50
       position_iterations:
         type: integer
         minimum: 1

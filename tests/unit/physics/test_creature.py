@@ -501,3 +501,26 @@ def test_the_rest_rule_spares_a_moving_body_and_is_the_same_pooled_or_in_lock_st
     pooled, _ = simulate(plan, batch, settings, 3.0, take=lambda: next(order, None), pool_size=3)
     for field in Evaluation.FIELDS:
         assert np.array_equal(getattr(pooled, field), getattr(together, field)), field
+
+
+@pytest.mark.parametrize("name", ["27_stick_figure_pencil", "02_person_marker"])
+def test_a_balanced_drawing_holding_its_drawn_pose_stands(name, tmp_path):
+    """Every motor holding its drawn angle, a figure drawn standing on both feet stands for 4 s.
+
+    With Box2D's default 8 velocity iterations the solver did not converge on these chains of
+    light limbs and a heavy trunk: the joints sagged by 0.1-0.3 rad within a second though every
+    motor held, and the stick figure fell over at 1.4 s, the person at 3 s
+    (tests/benchmarks/bench_standing.py: 13 of 31 limbed corpus drawings stood, 25 with 50).
+    """
+    from support.drawn_characters import study_character
+
+    plan = plan_creature(study_character(name, tmp_path)["skeleton"])
+    hold = np.zeros((1, network_layout(plan).n_weights))
+    rules = {"evolution": {"touch_height_fraction": 0.0, "min_stature_fraction": 0.0, "rest_seconds": 0.0}}
+    evaluation, rec = simulate(plan, hold, rules, 4.0, stop_on_early_end=False, record_every=60)
+    assert CAUSES[evaluation.cause[0]] == "completed"
+    angles = rec["angles"][:, 0]
+    drawn = plan.angles[plan.joint_child] - plan.angles[plan.joint_parent]
+    bend = np.abs(angles[:, plan.joint_child] - angles[:, plan.joint_parent] - drawn)
+    assert bend[1:].mean(axis=1).max() < 0.03  # radians, at 1, 2, 3 and 4 s
+    assert abs(angles[-1, plan.root] - plan.angles[plan.root]) < 0.2
