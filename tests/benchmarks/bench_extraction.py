@@ -5,7 +5,7 @@ Run: ``PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_extraction.py`
 For every generated study drawing with a true silhouette in study/ground_truth,
 and every real drawing with a reference mask in ../shared/drawings/masks, it
 prints the IoU of doodlewalk's mask and of two baselines computed in the same
-run on the same images: the paper's plain grayscale Gaussian threshold, and
+run on the same images: the paper's grayscale Gaussian of the background, and
 AnimatedDrawings' adaptive threshold with a flood fill from the border. Time
 per drawing is the stage's work in this process (decode, find the character,
 full-resolution mask, sprite, both PNGs written), without the interpreter's

@@ -14,14 +14,38 @@ def largest_component(mask: np.ndarray) -> np.ndarray:
     return labels == 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
 
 
-def baseline_gray_gaussian(rgb: np.ndarray, k: float = 3.0) -> np.ndarray:
-    """The paper's method: a grayscale Gaussian background, pixels beyond ``k`` sigma, holes filled.
+def background_gaussian(gray: np.ndarray, k: float = 3.0, rounds: int = 10) -> tuple[float, float]:
+    """Mean and standard deviation of the background's gray levels, robustly (sigma clipping).
 
-    Mean and standard deviation are the plain ones of the gray image; the
-    largest far-off component is kept and its holes filled (boolean, same size as ``rgb``).
+    The page dominates a photo of a drawing, but ink, a table or a shadow would pull a plain mean
+    and widen a plain deviation. Start from the median and the scaled median absolute deviation
+    (the dominant mode), then refit on the pixels within ``k`` sigma until the fit settles.
+    """
+    values = gray.astype(np.float64).ravel()
+    mean = float(np.median(values))
+    sigma = 1.4826 * float(np.median(np.abs(values - mean)))
+    for _ in range(rounds):
+        inliers = values[np.abs(values - mean) <= k * max(sigma, 0.5)]
+        if len(inliers) < 2:
+            break
+        new_mean, new_sigma = float(inliers.mean()), float(inliers.std())
+        settled = abs(new_mean - mean) < 1e-3 and abs(new_sigma - sigma) < 1e-3
+        mean, sigma = new_mean, new_sigma
+        if settled:
+            break
+    return mean, max(sigma, 0.5)
+
+
+def baseline_gray_gaussian(rgb: np.ndarray, k: float = 3.0) -> np.ndarray:
+    """The paper's method: a grayscale Gaussian of the background, pixels beyond ``k`` sigma kept.
+
+    The Gaussian is fitted to the background (:func:`background_gaussian`: the dominant mode,
+    refined by sigma clipping), not to every pixel; the largest far-off component is kept and its
+    holes filled (boolean, same size as ``rgb``).
     """
     gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.float32)
-    far = np.abs(gray - gray.mean()) > k * gray.std()
+    mean, sigma = background_gaussian(gray, k)
+    far = np.abs(gray - mean) > k * sigma
     return fill_enclosed(largest_component(far), 0)
 
 
