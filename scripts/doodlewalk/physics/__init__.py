@@ -25,7 +25,11 @@ Body
     Box2D's iterative solver does not converge on such a jointed tree (its manual asks for
     mass ratios under ~10:1): a tip then spins at 50-100 rad/s while every motor holds
     still. The floor bounds the ratio at 10:1 without changing the shapes, masses, contacts
-    or the cost of a step (more solver iterations also converge, but cost Box2D time).
+    or the cost of a step. It is not enough alone: with Box2D's suggested 8 velocity
+    iterations a chain of light limbs on a heavy trunk still sags though every motor holds,
+    and most figures fall over from their drawn pose, so the solver runs
+    ``physics.velocity_iterations`` (50) per step, for 25 % more time per step
+    (``tests/benchmarks/bench_standing.py``).
     Density, friction and restitution come from ``physics``. The image's y axis points down;
     the world's points up, so y is flipped. The creature starts as drawn, its lowest point
     touching the flat ground (y = 0), its centre of mass at x = 0, under gravity, stepped
