@@ -12,7 +12,7 @@ study/responses/README.md for which details are assumed):
   tail of rarer words, mostly negative.
 
 The split within the positive and negative sides, who answered what, the timestamps and the
-comments are assumed. Answers of one response are correlated (a more satisfied child tends to
+comments are assumed. Answers of one response are correlated (a more satisfied participant tends to
 agree more and to name positive emotions), drawn from a seeded generator, so the same seed
 gives the same bytes:
 
@@ -47,7 +47,7 @@ ANSWER_COUNTS = {
     "prefer_animated": (11, 12, 9, 4, 2),  # 23
 }
 
-# Emotion words and how often they are named; valence steers them to more or less satisfied children.
+# Emotion words and how often they are named; valence steers them to more or less satisfied participants.
 EMOTIONS = {
     "positive": {"joy": 21, "fun": 18, "laughter": 7, "excitement": 4, "pride": 3, "curiosity": 3},
     "neutral": {"surprise": 12, "confusion": 8},

@@ -1,7 +1,7 @@
 """The study: the questionnaires, the timings and the evolutions become the paper's tables and figures.
 
-The paper (Lingens, Magnenat, Sumner 2020) reports a questionnaire the children answered after
-seeing their drawing move, the time each stage took, and how fitness grew over the generations.
+The paper (Lingens, Magnenat, Sumner 2020) reports a questionnaire its 26 participants (mostly
+young adults) answered after seeing their drawing move, the time each stage took, and how fitness grew over the generations.
 This stage turns the workflow's artifacts into the same tables and figures, in
 ``results/study/`` (gathered by ``snakemake --report``), one rule each:
 
@@ -33,7 +33,7 @@ This stage turns the workflow's artifacts into the same tables and figures, in
   (see :mod:`doodlewalk.physics` for the fitness);
 * ``plot_satisfaction_examples`` (:mod:`.examples`, the paper's Figure 8): ``responses.json`` and
   the ``preview.gif`` of every drawing that has one -> ``satisfaction_examples.png``: one row per
-  satisfaction level, each a film strip of frames from the preview of one drawing whose child gave
+  satisfaction level, each a film strip of frames from the preview of one drawing whose participant gave
   that answer (the first such drawing by name that has a preview);
 * ``plot_pipeline`` (:mod:`.pipeline_figure`, the paper's Figure 1): one drawing's photo,
   ``mask.png``, ``character.json``, ``sprite.png``, ``skeleton.json``, ``mesh.obj``,

@@ -1,4 +1,4 @@
-"""The emotions the children named, as a word cloud and a table (the paper's Figure 3; rule ``plot_emotions``).
+"""The emotions the participants named, as a word cloud and a table (the paper's Figure 3; rule ``plot_emotions``).
 
 The word cloud is laid out here with matplotlib rather than with the ``wordcloud`` package: the
 study names about twenty distinct words, so a deterministic spiral placement is a few dozen lines

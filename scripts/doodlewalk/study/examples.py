@@ -2,7 +2,7 @@
 
 From ``results/study/responses.json`` and the ``preview.gif`` of every drawing that has one: one
 row per satisfaction level, each a film strip of frames from the preview of one drawing whose
-child gave that answer (the first such drawing by name that has a preview).
+participant gave that answer (the first such drawing by name that has a preview).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ def previews_by_drawing(paths: Sequence[str | Path]) -> dict[str, str]:
 def examples_per_level(responses: Sequence[Mapping[str, Any]], previews: Mapping[str, Any]) -> list[dict]:
     """Per satisfaction level (most satisfied first): the example drawing, or why there is none.
 
-    The example is the first drawing by name, among those whose child gave that answer, that
+    The example is the first drawing by name, among those whose participant gave that answer, that
     has a preview in ``previews`` (drawing -> GIF path).
     """
     rows = []

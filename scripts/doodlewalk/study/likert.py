@@ -77,7 +77,7 @@ def likert_png(counts: Mapping[str, np.ndarray]) -> bytes:
     bottom.set_xticks(ticks, [f"{abs(t):g}" for t in ticks])
     bottom.set_xlim(-limit, limit)
     bottom.set_xlabel("responses (negative answers left of 0, positive right; neutral split across 0)")
-    figure.suptitle(f"How the children answered the four questions with fixed answers ({total} responses)",
+    figure.suptitle(f"How the participants answered the four questions with fixed answers ({total} responses)",
                     fontsize=10)
     figure.tight_layout()
     return figure_png(figure)

@@ -1,6 +1,6 @@
 """The study's questionnaire: its questions, answer scales and the checked-responses format.
 
-The paper (Lingens, Magnenat, Sumner 2020) asked, after a child saw their drawing walk, five
+The paper (Lingens, Magnenat, Sumner 2020) asked, after a participant saw their drawing walk, five
 questions: how satisfied they were (five labels from "Very satisfied" to "Very dissatisfied"),
 three statements answered from "Strongly agree" to "Strongly disagree", and up to three
 emotions in their own words. The forms were Google Forms; their CSV export has one column per
