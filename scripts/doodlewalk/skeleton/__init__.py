@@ -34,10 +34,11 @@ becomes a bone. Made robust here:
 2. **Thinning and the pixel graph.** ``skimage.morphology.skeletonize``. A
    skeleton pixel's neighbours are its 8 neighbours, except that a diagonal
    neighbour also reachable through a shared 4-neighbour is not counted (so a
-   staircase is a line, not a chain of false junctions). With that rule a
-   pixel with one neighbour is a line end and a pixel with three or more a
-   junction: the same pixels the standard hit-and-miss kernels for end points
-   and for T, Y and X junctions select, computed by counting. Adjacent
+   staircase is a line, not a chain of false junctions). Line ends (one such
+   neighbour) and junctions (three or more) are found by hit-and-miss
+   transforms, as in the paper, with kernels derived from that rule (8 for
+   line ends, 16 for T, Y and X junctions), so they select exactly the pixels
+   a neighbour count would (tested on all 256 neighbourhoods). Adjacent
    junction pixels form one junction. Branches are traced between them.
 3. **Clustering.** Junctions joined by a branch shorter than
    ``cluster_radius`` (x character height) are merged into one, placed at the

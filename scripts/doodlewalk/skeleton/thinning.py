@@ -1,9 +1,17 @@
 """Thinning and the pixel graph (step 2 of :mod:`doodlewalk.skeleton`).
 
-The working mask is thinned to a one-pixel skeleton; line ends (one neighbour) and junctions
-(three or more) are found by counting neighbours, and the branches between them are traced
-into a :class:`~doodlewalk.skeleton.graph.Graph`.
+The working mask is thinned to a one-pixel skeleton; line ends and junctions are found by
+hit-and-miss transforms (the paper's method, :func:`line_ends_and_junctions`), and the branches
+between them are traced into a :class:`~doodlewalk.skeleton.graph.Graph`.
+
+A skeleton pixel's graph neighbours are its 8 neighbours, except that a diagonal neighbour also
+reachable through a shared 4-neighbour is not one (a staircase is a line, not a chain of false
+junctions). A line end has one graph neighbour, a junction three or more. The hit-and-miss
+kernels are derived from that rule, so the transforms and the neighbour count select the same
+pixels in every one of the 256 neighbourhoods (``tests/unit/skeleton/test_thinning.py``).
 """
+
+import itertools
 
 import cv2
 import numpy as np
@@ -31,6 +39,63 @@ def _neighbours(skel: np.ndarray) -> np.ndarray:
     return out
 
 
+_ORTHOGONAL = {(-1, 0), (1, 0), (0, -1), (0, 1)}
+
+
+def _beside(diagonal: tuple[int, int]) -> set[tuple[int, int]]:
+    """The two 4-neighbours of the centre that a diagonal offset touches."""
+    return {(diagonal[0], 0), (0, diagonal[1])}
+
+
+def _kernels(count: int, exact: bool) -> list[np.ndarray]:
+    """Hit-and-miss kernels (1: ink, -1: paper, 0: either) for ``count`` graph neighbours.
+
+    One kernel per set of ``count`` offsets that can all be graph neighbours at once (no
+    diagonal beside a chosen 4-neighbour): the chosen cells are ink, the 4-neighbours beside a
+    chosen diagonal are paper (else the diagonal would not count). ``exact``: every other cell
+    is paper too, except diagonals beside a chosen 4-neighbour (never graph neighbours), so the
+    centre has exactly ``count`` graph neighbours; otherwise at least ``count``.
+    """
+    kernels = []
+    for chosen in map(set, itertools.combinations(_OFFSETS, count)):
+        if any(d not in _ORTHOGONAL and _beside(d) & chosen for d in chosen):
+            continue
+        kernel = np.full((3, 3), -1 if exact else 0, np.int8)
+        kernel[1, 1] = 1
+        for d in chosen:
+            kernel[1 + d[0], 1 + d[1]] = 1
+            if d not in _ORTHOGONAL:
+                for o in _beside(d):
+                    kernel[1 + o[0], 1 + o[1]] = -1
+        if exact:
+            for d in _OFFSETS:
+                if d not in chosen and d not in _ORTHOGONAL and _beside(d) & chosen:
+                    kernel[1 + d[0], 1 + d[1]] = 0
+        kernels.append(kernel)
+    return kernels
+
+
+LINE_END_KERNELS = _kernels(1, exact=True)
+"""Eight kernels: one graph neighbour, in each of the 8 directions (a diagonal one may have
+an ink 4-neighbour of the centre on neither side)."""
+JUNCTION_KERNELS = _kernels(3, exact=False)
+"""Sixteen kernels, the T, Y and X junctions: at least three graph neighbours."""
+
+
+def _hit_or_miss(skel: np.ndarray, kernels: list[np.ndarray]) -> np.ndarray:
+    image = skel.astype(np.uint8)
+    found = np.zeros(skel.shape, dtype=bool)
+    for kernel in kernels:
+        found |= cv2.morphologyEx(image, cv2.MORPH_HITMISS, kernel, borderType=cv2.BORDER_CONSTANT,
+                                  borderValue=0) > 0
+    return found
+
+
+def line_ends_and_junctions(skel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The line ends and the junction pixels of a one-pixel skeleton (boolean), by hit-and-miss."""
+    return _hit_or_miss(skel, LINE_END_KERNELS), _hit_or_miss(skel, JUNCTION_KERNELS)
+
+
 def pixel_graph(work: np.ndarray, dist: np.ndarray) -> Graph:
     """Thin the working mask and trace its skeleton into a :class:`Graph` (working px)."""
     from skimage.morphology import skeletonize as _thin
@@ -38,11 +103,12 @@ def pixel_graph(work: np.ndarray, dist: np.ndarray) -> Graph:
     skel = _thin(work)
     graph = Graph(dist)
     nbr = _neighbours(skel)
-    degree = nbr.sum(axis=2)
     ys, xs = np.nonzero(skel)
     if len(ys) == 0:
         return graph
-    is_node = skel & (degree != 2)
+    ends, junctions = line_ends_and_junctions(skel)
+    # Nodes: line ends, junctions, and isolated pixels (no graph neighbour: a one-pixel skeleton).
+    is_node = ends | junctions | (skel & ~nbr.any(axis=2))
     # Adjacent node pixels (line ends, junction pixels) form one node.
     node_of = -np.ones(skel.shape, dtype=int)
     n_lab, labels = cv2.connectedComponents(is_node.astype(np.uint8), connectivity=8)
