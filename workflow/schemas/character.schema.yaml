@@ -38,6 +38,18 @@ properties:
   mode: {type: string}
   exif_orientation: {type: integer}
   alpha_used: {type: boolean}
+  alpha:
+    description: >
+      Whether the photo has an alpha channel that hides pixels, whether it was used as the
+      character's outline, and why: it is used when the picture shown over white holds no
+      character of its own or one that matches it (IoU >= 0.5); an alpha region that holds a
+      smaller drawn character (a page, a frame) or does not match it is ignored.
+    type: object
+    required: [present, used, reason]
+    properties:
+      present: {type: boolean}
+      used: {type: boolean}
+      reason: {type: string}
   image:
     type: object
     required: [width, height]

@@ -31,7 +31,12 @@ makes it work on real phone photos:
    the character; the others are recorded as candidates.
 
 The upright photo's pixel frame (EXIF orientation applied) is the frame of
-every artifact. A photo with a real alpha channel uses it instead of steps 2-5.
+every artifact. A photo whose alpha channel hides pixels is judged (``segment.judge_alpha``):
+steps 1-6 also run on the picture shown over white paper, and the alpha is the character's
+outline (instead of steps 2-5, with no edge margin) only when that picture holds no character
+of its own or one the alpha matches (IoU >= 0.5). An alpha that isolates a larger region
+holding the drawing (a page pasted on a transparent canvas, a frame), or does not match it, is
+ignored; ``character.json`` says which and why (``alpha``).
 
 Modules: ``photo`` (decoding a stranger's photo safely), ``settings`` (ExtractionSettings,
 RefusedDrawing), ``ink`` (steps 1-4, and the photo's surroundings), ``gaps`` (step 5),

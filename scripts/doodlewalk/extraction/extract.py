@@ -41,8 +41,10 @@ def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: b
     photo: Photo = open_photo(photo_path, limits, max_side=settings.working_size)
     try:
         result = segment(photo.rgb, photo.alpha, settings)
-        # An alpha channel is the exact outline: it gets no margin.
-        margin = 0 if photo.alpha is not None else settings.edge_margin_px
+        # An alpha channel used as the outline is exact: it gets no margin.
+        alpha = result["stats"].get("alpha")
+        alpha_used = bool(alpha and alpha["used"])
+        margin = 0 if alpha_used else settings.edge_margin_px
         mask = full_resolution_mask(result["silhouette"], photo.full_size, margin)
         bbox = check_character_size(mask, settings)
     except RefusedDrawing as error:
@@ -69,7 +71,9 @@ def extract(photo_path: str | Path, settings: ExtractionSettings, with_sprite: b
         "file_format": photo.file_format,
         "mode": photo.mode,
         "exif_orientation": photo.exif_orientation,
-        "alpha_used": photo.alpha is not None,
+        "alpha_used": alpha_used,
+        "alpha": {"present": photo.alpha is not None, "used": alpha_used,
+                  "reason": alpha["reason"] if alpha else "the photo has no alpha channel, or an opaque one"},
         "character": {"bbox": list(bbox), "area_px": int(np.count_nonzero(mask))},
         "sprite_box": list(box),
         "sprite_scale": round(scale, 6),

@@ -17,21 +17,73 @@ def silhouette_from_alpha(alpha: np.ndarray, working_shape: tuple[int, int]) -> 
     return small > 127
 
 
+# The alpha channel is the character's outline when the character the picture shows on white
+# overlaps it by at least this IoU; a larger alpha region holding the drawing (this share of it
+# inside) is a page or a frame.
+ALPHA_AGREEMENT_IOU = 0.5
+ALPHA_HOLDS_FRACTION = 0.9
+
+
+def on_white(rgb: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    """The picture as it shows over white paper (transparent pixels white, uint8 RGB)."""
+    a = alpha.astype(np.float32)[:, :, None] / 255.0
+    return np.clip(np.round(rgb.astype(np.float32) * a + 255.0 * (1.0 - a)), 0, 255).astype(np.uint8)
+
+
+def judge_alpha(cut: np.ndarray, drawn: np.ndarray | None) -> tuple[bool, str]:
+    """Whether an alpha channel isolates the character, and why, from two silhouettes at the same size.
+
+    ``cut``: the character the alpha channel gives; ``drawn``: the one found in the picture
+    shown over white, as on paper (None: none found). The alpha is used when the picture shows
+    no character of its own (a cut-out whose strokes are the character) or one that matches the
+    alpha's; when the alpha region is larger and holds the drawn character (a page on a
+    transparent canvas, a frame), or does not match it, the drawn character is used.
+    """
+    if drawn is None or not drawn.any():
+        return True, "the alpha channel outlines the character (the picture over white shows none of its own)"
+    overlap = float(np.count_nonzero(cut & drawn))
+    iou = overlap / max(1, np.count_nonzero(cut | drawn))
+    if iou >= ALPHA_AGREEMENT_IOU:
+        return True, f"the alpha channel outlines the character the picture shows (IoU {iou:.2f})"
+    inside = overlap / max(1, np.count_nonzero(drawn))
+    if inside >= ALPHA_HOLDS_FRACTION:
+        ratio = np.count_nonzero(cut) / max(1, np.count_nonzero(drawn))
+        return False, (f"the alpha channel isolates a region {ratio:.1f} times the drawn character's size (a page or "
+                       "a frame): the character is found in the picture")
+    return False, f"the alpha channel does not match the drawing (IoU {iou:.2f}): the character is found in the picture"
+
+
 def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSettings) -> dict:
-    """Find the character in an upright RGB uint8 image (any resolution).
+    """Find the character in an upright RGB uint8 image (any resolution), with its alpha if any.
 
     Returns a dict with the working copy's boolean ``silhouette`` of the chosen
-    character, the ``labels`` image, the ranked ``candidates``, and the
-    ``stats`` (background Gaussian, thresholds, ink fraction). Raises
-    RefusedDrawing when no character can be found.
+    character, the ranked ``candidates``, and the ``stats`` (background Gaussian,
+    thresholds, ink fraction, and with an alpha channel ``alpha``: whether it was used
+    and why, see :func:`judge_alpha`). Raises RefusedDrawing when no character can be found.
     """
+    if alpha is None:
+        return _segment(rgb, None, settings)
+    if int(alpha.max()) < 128:
+        raise RefusedDrawing("the image is fully transparent: its alpha channel hides every pixel")
+    shown = on_white(rgb, alpha)
+    cut = _segment(rgb, alpha, settings)
+    try:
+        drawn = _segment(shown, None, settings)
+    except RefusedDrawing:
+        drawn = None
+    use, reason = judge_alpha(cut["silhouette"], None if drawn is None else drawn["silhouette"])
+    result = cut if use else drawn
+    result["stats"]["alpha"] = {"used": use, "reason": reason}
+    return result
+
+
+def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSettings) -> dict:
+    """:func:`segment` with the alpha channel, when given, taken as the silhouette."""
     work = working_copy(rgb, settings.working_size)
     rows, cols = work.shape[:2]
     long_side = max(rows, cols)
     stats: dict = {"working_size": [cols, rows]}
     if alpha is not None:
-        if int(alpha.max()) < 128:
-            raise RefusedDrawing("the image is fully transparent: its alpha channel hides every pixel")
         silhouette = silhouette_from_alpha(alpha, (rows, cols))
         stats["source"] = "alpha"
     else:

@@ -293,3 +293,41 @@ def test_a_page_of_any_hue_gives_its_character(tmp_path, page):
     assert record["status"] == "accepted", record["reason"]
     bx0, by0, bx1, by1 = record["character"]["bbox"]
     assert abs(bx0 - x0) < 15 and abs(by0 - y0) < 15 and abs(bx1 - x1) < 15 and abs(by1 - y1) < 15, record["character"]
+
+
+def test_an_alpha_channel_that_cuts_out_the_character_is_its_outline(tmp_path):
+    """A cut-out (hidden pixels black, as editors store them): the alpha is used, and said so."""
+    rgba = np.zeros((400, 400, 4), np.uint8)
+    cv2.ellipse(rgba, (200, 210), (90, 130), 0, 0, 360, (240, 200, 60, 255), -1)
+    cv2.ellipse(rgba, (200, 210), (90, 130), 0, 0, 360, (30, 30, 30, 255), 6)
+    path = tmp_path / "cutout.png"
+    Image.fromarray(rgba).save(path)
+    result = extract(path, SETTINGS)
+    assert iou(result["mask"], rgba[:, :, 3] > 0) > 0.97
+    record = result["record"]
+    assert record["alpha"]["present"] and record["alpha"]["used"] and record["alpha_used"]
+    assert "outlines the character" in record["alpha"]["reason"]
+
+
+def test_an_alpha_channel_that_isolates_the_page_is_not_the_character(tmp_path):
+    """A photographed page pasted on a transparent canvas: the alpha holds the page, the
+    character is the drawing on it."""
+    page = paper(gradient=0.1, seed=3)
+    truth = draw_outline_person(page, (40, 40, 160))
+    canvas = np.zeros((800, 1000, 4), np.uint8)
+    canvas[100:700, 100:900, :3] = page
+    canvas[100:700, 100:900, 3] = 255
+    path = tmp_path / "page_on_canvas.png"
+    Image.fromarray(canvas).save(path)
+    result = extract(path, SETTINGS)
+    assert iou(result["mask"][100:700, 100:900], truth) > 0.9
+    assert not result["mask"][:100].any() and not result["mask"][:, :100].any()
+    record = result["record"]
+    assert record["alpha"]["present"] and not record["alpha"]["used"] and not record["alpha_used"]
+    assert "a page or a frame" in record["alpha"]["reason"]
+
+
+def test_a_photo_without_alpha_says_so():
+    record = extract(REPO / "study" / "drawings" / "03_quadruped_marker.jpg", SETTINGS, with_sprite=False)["record"]
+    assert record["alpha"] == {"present": False, "used": False,
+                               "reason": "the photo has no alpha channel, or an opaque one"}
