@@ -154,3 +154,17 @@ def test_a_text_chunk_with_a_wrong_checksum_is_still_damage(tmp_path):
     path.write_bytes(bytes(data))
     with pytest.raises(PhotoError, match="c.png"):
         open_photo(path)
+
+
+def test_a_palette_image_with_a_transparent_index_keeps_its_alpha(tmp_path):
+    """GIF-style palette transparency (a PNG tRNS chunk on mode P) is an alpha channel too."""
+    rgb = np.zeros((100, 100, 3), np.uint8)
+    rgb[30:70, 30:70] = (200, 40, 40)
+    image = Image.fromarray(rgb).convert("P", palette=Image.Palette.ADAPTIVE, colors=4)
+    black = image.getpixel((0, 0))
+    image.info["transparency"] = black
+    path = tmp_path / "palette.png"
+    image.save(path, transparency=black)
+    photo = open_photo(path)
+    assert photo.mode == "P" and photo.alpha is not None
+    assert photo.alpha[50, 50] == 255 and photo.alpha[5, 5] == 0
