@@ -211,6 +211,27 @@ def blob():
     return "blob.png", png_bytes(drawn(figure))
 
 
+def bloated_metadata():
+    """A good drawing whose PNG carries a 3 MB compressed text chunk (the large XMP blocks photo
+    editors write inflate past Pillow's limit): the chunk is dropped, the drawing accepted."""
+    data = png_bytes(good_image())
+    text = zlib.compress(b"x" * 3_000_000)
+    chunk = png_chunk(b"zTXt", b"Comment\x00\x00" + text)
+    end = data.rindex(b"IEND") - 4
+    return "bloated_metadata.png", data[:end] + chunk + data[end:]
+
+
+def page_on_canvas():
+    """A photographed page pasted on a larger transparent canvas: the alpha channel isolates the
+    page, not the character, and is ignored."""
+    page = np.asarray(good_image().convert("RGB"))
+    h, w = page.shape[:2]
+    canvas = np.zeros((h + 160, w + 160, 4), np.uint8)
+    canvas[80:80 + h, 80:80 + w, :3] = page
+    canvas[80:80 + h, 80:80 + w, 3] = 255
+    return "page_on_canvas.png", png_bytes(Image.fromarray(canvas))
+
+
 def name_variant(filename: str):
     def maker():
         return filename, jpeg_bytes(good_image()) if filename.lower().endswith((".jpg", ".jpeg")) else png_bytes(
@@ -235,6 +256,14 @@ QUESTIONNAIRE_HEADER = [
 
 def questionnaire_row(drawing: str, satisfaction: str = "Very satisfied") -> str:
     return f'2019/11/12 9:57:33 AM GMT+1,P02,{drawing},{satisfaction},Strongly agree,Agree,Agree,"joy, fun",'
+
+
+def questionnaires_encoded(good_drawing: str) -> dict[str, bytes]:
+    """The good export as Excel writes it: UTF-16 with a BOM ("Unicode text") and Windows-1252
+    (its CSV on Windows), each with an accented comment."""
+    header = ",".join(QUESTIONNAIRE_HEADER)
+    text = f"{header}\n{questionnaire_row(good_drawing)}Très drôle\n"
+    return {"excel_utf16.csv": text.encode("utf-16"), "excel_cp1252.csv": text.encode("cp1252")}
 
 
 def questionnaires(good_drawing: str) -> dict[str, str]:

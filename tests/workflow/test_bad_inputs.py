@@ -11,6 +11,8 @@ copy of the workflow.
 """
 
 import csv
+import json
+import os
 import shutil
 
 import numpy as np
@@ -54,6 +56,16 @@ AWKWARD_NAMES = {
     "-rf.png": "rf",
 }
 UNUSUAL_SHAPES = [bad.blob, bad.touches_every_border, bad.two_of_a_size]
+# Valid files with a trap: oversized metadata, an alpha channel that isolates the page.
+TRAPS = [bad.bloated_metadata, bad.page_on_canvas]
+# Entries that are not photos doodlewalk reads: file name -> words of the warning.
+NOT_PHOTOS = {
+    "pipe.png": "not a regular file",
+    "folder.png": "a folder, not a photo",
+    "loop.png": "a link loop",
+    "photo.heic": "a .heic file",
+    "scan.webp": "a .webp file",
+}
 GOOD = [bad.GOOD, bad.SECOND_GOOD]
 
 
@@ -64,7 +76,7 @@ def bad_run(tmp_path_factory):
     drawings = clone / "drawings"
     copy_corpus(GOOD, drawings)
     sources = {}
-    for maker in [*REFUSED, *VALID_MODES, *UNUSUAL_SHAPES, *map(bad.name_variant, AWKWARD_NAMES)]:
+    for maker in [*REFUSED, *VALID_MODES, *UNUSUAL_SHAPES, *TRAPS, *map(bad.name_variant, AWKWARD_NAMES)]:
         filename, data = maker()
         (drawings / filename).write_bytes(data)
         sources[maker.__name__] = filename
@@ -72,10 +84,17 @@ def bad_run(tmp_path_factory):
     outside.mkdir()
     shutil.copy(next(bad.CORPUS.glob(f"{bad.SECOND_GOOD}.*")), outside / "family_photo.jpg")
     (drawings / "linked.jpg").symlink_to(outside / "family_photo.jpg")
+    os.mkfifo(drawings / "pipe.png")
+    (drawings / "folder.png").mkdir()
+    (drawings / "loop.png").symlink_to("loop.png")
+    (drawings / "photo.heic").write_bytes(b"\x00\x00\x00\x18ftypheic" + bytes(64))
+    (drawings / "scan.webp").write_bytes(b"RIFF\x24\x00\x00\x00WEBPVP8 " + bytes(64))
     responses = clone / "questionnaires"
     responses.mkdir()
     for filename, text in bad.questionnaires(bad.GOOD).items():
         (responses / filename).write_text(text, encoding="utf-8")
+    for filename, data in bad.questionnaires_encoded(bad.GOOD).items():
+        (responses / filename).write_bytes(data)
     config = write_config(clone, drawings, study={"responses": str(responses)})
     result = snakemake(clone, "-j2", "--configfile", config.name)
     assert result.returncode == 0, result.stderr[-5000:]
@@ -126,7 +145,7 @@ def test_every_good_drawing_finished(bad_run):
         assert "skeleton.json" in folder_files(bad_run["clone"], name)
 
 
-@pytest.mark.parametrize("maker", VALID_MODES + UNUSUAL_SHAPES, ids=lambda m: m.__name__)
+@pytest.mark.parametrize("maker", VALID_MODES + UNUSUAL_SHAPES + TRAPS, ids=lambda m: m.__name__)
 def test_valid_unusual_images_are_accepted_and_finish(bad_run, maker):
     filename = bad_run["sources"][maker.__name__]
     name = drawing_name(filename)
@@ -295,4 +314,38 @@ def test_bad_questionnaire_rows_are_reported_with_file_and_line(bad_run, filenam
     problems = [p for p in document["problems"] if p["file"].endswith(filename)]
     assert len(problems) == 1 and problems[0]["line"] == line and words in problems[0]["reason"], problems
     assert not any(r["file"].endswith(filename) for r in document["responses"]), "the bad row is left out"
-    assert [r["drawing"] for r in document["responses"]] == [bad.GOOD], "the good export's row is kept"
+    kept = sorted(r["file"].rsplit("/", 1)[-1] for r in document["responses"])
+    assert kept == ["excel_cp1252.csv", "excel_utf16.csv", "good.csv"], "the good exports' rows are kept"
+
+
+@pytest.mark.parametrize("filename", list(NOT_PHOTOS))
+def test_entries_that_are_not_photos_are_skipped_with_the_reason(bad_run, filename):
+    """A pipe, a folder and a link loop named like photos, and HEIC and WebP files, are skipped
+    with a warning naming them; nothing is made for them and the run goes on."""
+    stderr = bad_run["result"].stderr
+    lines = [line for line in stderr.splitlines() if filename in line]
+    assert lines and any(NOT_PHOTOS[filename] in line for line in lines), stderr[-3000:]
+    assert not (bad_run["clone"] / "results" / drawing_name(filename)).exists()
+
+
+def test_oversized_metadata_is_dropped_and_the_drawing_matches_the_plain_one(bad_run):
+    clone = bad_run["clone"]
+    bloated = mask_png.read(clone / "results" / "bloated_metadata" / "mask.png")
+    plain = mask_png.read(clone / "results" / drawing_name(bad_run["sources"]["grayscale"]) / "mask.png")
+    assert np.count_nonzero(bloated & plain) / np.count_nonzero(bloated | plain) > 0.97
+
+
+def test_an_alpha_that_isolates_the_page_is_ignored_and_said_so(bad_run):
+    record = read_json(bad_run["clone"] / "results" / "page_on_canvas" / "character.json")
+    assert record["alpha"]["present"] and not record["alpha"]["used"]
+    assert "a page or a frame" in record["alpha"]["reason"]
+    box = record["character"]["bbox"]
+    assert box[0] > 80 and box[1] > 80, "the character, not the page, is cut out"
+
+
+def test_questionnaires_in_excel_encodings_are_decoded(bad_run):
+    document = read_json(bad_run["clone"] / "results" / "study" / "responses.json")
+    comments = {r["file"].rsplit("/", 1)[-1]: r for r in document["responses"]}
+    for name in ("excel_utf16.csv", "excel_cp1252.csv"):
+        assert name in comments, document["problems"]
+        assert "Très drôle" in json.dumps(comments[name], ensure_ascii=False)

@@ -11,13 +11,17 @@ Logs (timestamps), benchmarks (timings) and ``.snakemake/`` (Snakemake's own
 records) are not artifacts and differ between runs.
 """
 
+import os
 import shutil
+import signal
+import subprocess
+import time
 
 import numpy as np
 import pytest
 
-from support.workflow_harness import (artifacts, copy_corpus, differences, fresh_copy, nothing_left_to_do, run_and_kill,
-                              snakemake, write_config)
+from support.workflow_harness import (BIN, artifacts, command, copy_corpus, differences, fresh_copy, nothing_left_to_do,
+                                      run_and_kill, snakemake, write_config)
 
 pytestmark = pytest.mark.slow
 
@@ -115,3 +119,29 @@ def test_genomes_hold_no_wall_time(reference):
     for genome in (clone / "results").glob("*/seed*/genome.npz"):
         with np.load(genome) as data:
             assert not any("time" in key for key in data.files), data.files
+
+
+def test_ctrl_c_mid_evolution_says_what_to_do_without_a_traceback_and_a_rerun_finishes(reference, tmp_path_factory):
+    """Ctrl-C (SIGINT to the whole process group, as a terminal sends it) during an evolution: a
+    short message saying what is kept and to run the same command again, no traceback; the rerun
+    resumes and gives the same bytes."""
+    clone = prepared_copy(tmp_path_factory.mktemp("ctrl-c") / "doodlewalk")
+    env = {**os.environ, "PATH": f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}"}
+    process = subprocess.Popen(command("-j2", "--configfile", "test-config.yaml"), cwd=clone, env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    midway = evolution_midway(clone, "evolve_controller")
+    deadline = time.monotonic() + 600
+    while process.poll() is None and not midway() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert process.poll() is None, "the run ended before an evolution was midway"
+    os.killpg(process.pid, signal.SIGINT)
+    stdout, stderr = process.communicate(timeout=120)
+    output = stdout + stderr
+    assert process.returncode != 0
+    assert "Traceback" not in output, output[-4000:]
+    assert "run the same command again" in output
+    after = output[output.index("Terminating processes"):] if "Terminating processes" in output else output
+    assert len(after.splitlines()) < 60, after
+    run(clone, "-j2")
+    assert_clean_and_finished(clone)
+    assert differences(artifacts(clone), reference[1]) == []

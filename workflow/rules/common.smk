@@ -219,6 +219,16 @@ onsuccess:
     report_refused()
 
 
+onerror:
+    # After Ctrl-C or a failed job: what is kept and what to do (Snakemake names the failed
+    # jobs and their logs above this).
+    logger.warning(
+        "doodlewalk stopped before the end (interrupted, or a job failed: its log is named "
+        "above). Every finished artifact is kept and an interrupted evolution resumes from its "
+        "last finished generation: run the same command again to go on."
+    )
+
+
 # ---- The study (workflow/rules/study.smk) ----
 
 STUDY = config["study"]
