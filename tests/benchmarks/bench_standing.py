@@ -32,8 +32,8 @@ from doodlewalk.physics.body import plan_creature
 from doodlewalk.physics.controller import network_layout
 from doodlewalk.physics.simulation import CAUSES, COMPLETED, REST, simulate
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_gait_evolve import ROOT, settings_from  # noqa: E402
+# The script's own folder is on the import path (Python puts it there), so its neighbour imports.
+from bench_gait_evolve import ROOT, settings_from
 
 
 def main(argv: list[str]) -> int:

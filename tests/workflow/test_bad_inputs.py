@@ -339,8 +339,12 @@ def test_an_alpha_that_isolates_the_page_is_ignored_and_said_so(bad_run):
     record = read_json(bad_run["clone"] / "results" / "page_on_canvas" / "character.json")
     assert record["alpha"]["present"] and not record["alpha"]["used"]
     assert "a page or a frame" in record["alpha"]["reason"]
-    box = record["character"]["bbox"]
-    assert box[0] > 80 and box[1] > 80, "the character, not the page, is cut out"
+    # The character, not the page: the mask on the page is the plain copy's (the canvas adds 80 px).
+    mask = mask_png.read(bad_run["clone"] / "results" / "page_on_canvas" / "mask.png")
+    plain = mask_png.read(bad_run["clone"] / "results" / drawing_name(bad_run["sources"]["grayscale"]) / "mask.png")
+    on_page = mask[80:80 + plain.shape[0], 80:80 + plain.shape[1]]
+    assert np.count_nonzero(on_page & plain) / np.count_nonzero(on_page | plain) > 0.95
+    assert np.count_nonzero(mask) < 1.05 * np.count_nonzero(plain)
 
 
 def test_questionnaires_in_excel_encodings_are_decoded(bad_run):
