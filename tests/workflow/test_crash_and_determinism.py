@@ -124,10 +124,12 @@ def test_genomes_hold_no_wall_time(reference):
 def test_ctrl_c_mid_evolution_says_what_to_do_without_a_traceback_and_a_rerun_finishes(reference, tmp_path_factory):
     """Ctrl-C (SIGINT to the whole process group, as a terminal sends it) during an evolution: a
     short message saying what is kept and to run the same command again, no traceback; the rerun
-    resumes and gives the same bytes."""
+    resumes and gives the same bytes. One job at a time (-j1), so the interrupt meets the
+    evolution and no job in Snakemake's own script preamble (whose import of Snakemake is
+    beyond doodlewalk's reach)."""
     clone = prepared_copy(tmp_path_factory.mktemp("ctrl-c") / "doodlewalk")
     env = {**os.environ, "PATH": f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}"}
-    process = subprocess.Popen(command("-j2", "--configfile", "test-config.yaml"), cwd=clone, env=env,
+    process = subprocess.Popen(command("-j1", "--configfile", "test-config.yaml"), cwd=clone, env=env,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     midway = evolution_midway(clone, "evolve_controller")
     deadline = time.monotonic() + 600

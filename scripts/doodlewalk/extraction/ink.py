@@ -94,7 +94,7 @@ def hysteresis(strength: np.ndarray, low: float, high: float) -> np.ndarray:
     return keep[labels]
 
 
-def border_bands(ink: np.ndarray, band_fraction: float) -> np.ndarray:
+def border_bands(ink: np.ndarray, band_fraction: float, outside: np.ndarray | None = None) -> np.ndarray:
     """Ink pieces that are the photo's surroundings, not drawing: a table, the paper's edge, a shadow's rim.
 
     Such a piece either runs along the photo's border for at least a fifth of
@@ -102,7 +102,9 @@ def border_bands(ink: np.ndarray, band_fraction: float) -> np.ndarray:
     lies at least 80 % within ``band_fraction`` of the image's shorter side
     from the border and runs along at least a quarter of a side (the paper's
     edge). A drawing that touches the border somewhere is neither: it touches
-    it briefly and most of it lies further in.
+    it briefly and most of it lies further in. ``outside`` (boolean, the ink's
+    shape) marks pixels that are not the picture (an alpha channel's transparent
+    canvas around a pasted page): its edge counts as the photo's border.
     """
     rows, cols = ink.shape
     band = max(2, round(band_fraction * min(rows, cols)))
@@ -111,10 +113,15 @@ def border_bands(ink: np.ndarray, band_fraction: float) -> np.ndarray:
         return np.zeros_like(ink, dtype=bool)
     inner = np.zeros((rows, cols), bool)
     inner[band:-band, band:-band] = True
+    along_border = np.zeros(count, dtype=bool)
+    if outside is not None and outside.any():
+        canvas = outside.astype(np.uint8)
+        inner &= cv2.dilate(canvas, np.ones((2 * band + 1, 2 * band + 1), np.uint8)) == 0
+        rim = (cv2.dilate(canvas, np.ones((5, 5), np.uint8)) > 0) & ~outside
+        along_border |= np.bincount(pieces[rim], minlength=count) >= min(rows, cols) / 5
     inside_counts = np.bincount(pieces[inner], minlength=count)
     areas = stats[:, cv2.CC_STAT_AREA]
     long_run = (stats[:, cv2.CC_STAT_WIDTH] >= cols / 4) | (stats[:, cv2.CC_STAT_HEIGHT] >= rows / 4)
-    along_border = np.zeros(count, dtype=bool)
     for side, length in ((pieces[:2].max(axis=0), cols), (pieces[-2:].max(axis=0), cols),
                          (pieces[:, :2].max(axis=1), rows), (pieces[:, -2:].max(axis=1), rows)):
         along_border |= np.bincount(side, minlength=count) >= length / 5

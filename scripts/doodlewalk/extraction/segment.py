@@ -68,7 +68,7 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
     shown = on_white(rgb, alpha)
     cut = _segment(rgb, alpha, settings)
     try:
-        drawn = _segment(shown, None, settings)
+        drawn = _segment(shown, None, settings, outside=alpha < 128)
     except RefusedDrawing:
         drawn = None
     use, reason = judge_alpha(cut["silhouette"], None if drawn is None else drawn["silhouette"])
@@ -77,8 +77,10 @@ def segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSetti
     return result
 
 
-def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSettings) -> dict:
-    """:func:`segment` with the alpha channel, when given, taken as the silhouette."""
+def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSettings,
+             outside: np.ndarray | None = None) -> dict:
+    """:func:`segment` with the alpha channel, when given, taken as the silhouette; ``outside``
+    (full-size boolean) marks a transparent canvas whose edge is the photo's border."""
     work = working_copy(rgb, settings.working_size)
     rows, cols = work.shape[:2]
     long_side = max(rows, cols)
@@ -129,7 +131,10 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
                 f"(more than {settings.max_ink_fraction:.0%}); is it a photo of a drawing on paper?"
             )
         ink = close_strokes(ink, round(settings.stroke_close_fraction * long_side))
-        surroundings = border_bands(ink, settings.border_band_fraction)
+        canvas = None
+        if outside is not None:
+            canvas = cv2.resize(outside.astype(np.uint8), (cols, rows), interpolation=cv2.INTER_NEAREST) > 0
+        surroundings = border_bands(ink, settings.border_band_fraction, canvas)
         ink &= ~surroundings
         stats["surroundings_fraction"] = round(float(np.count_nonzero(surroundings)) / ink.size, 5)
         # First pass with a small gap finds the character's size; the second

@@ -12,8 +12,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import logging
+import signal
 import sys
 from typing import Any, Callable, Mapping, Sequence
+
+import doodlewalk
 
 LOG_FORMAT = "%(asctime)s %(levelname)s %(name)s: %(message)s"
 
@@ -28,6 +31,10 @@ def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
     """Run a stage script's ``run`` under Snakemake, or its ``main`` when executed as a program."""
     snakemake = script_globals.get("snakemake")
     try:
+        # Interrupts noted while the job was importing (see doodlewalk/__init__.py) count now.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        if doodlewalk.INTERRUPTED_WHILE_STARTING:
+            raise KeyboardInterrupt
         if snakemake is not None:
             log_to(snakemake.log[0] if len(snakemake.log) else None)
             run(snakemake)
