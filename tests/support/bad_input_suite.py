@@ -66,6 +66,7 @@ SUITE = [
     ("names and files", "emoji only", f"{BAD}::test_awkward_names_become_safe_names"),
     ("names and files", "a name like a command-line option", f"{BAD}::test_awkward_names_become_safe_names"),
     ("names and files", "any Unicode text as a name", f"{DRAW}::test_every_name_matches_the_wildcard_pattern"),
+    ("names and files", "Unicode forms: decomposed, composed, full-width", f"{DRAW}::test_names_are_made_safe"),
     ("names and files", "names up to 255 bytes", f"{DRAW}::test_every_name_is_short_enough_for_every_path_made_from_it"),
     ("names and files", "long names that differ only at the end", f"{DRAW}::test_long_names_are_cut_and_stay_distinct"),
     ("names and files", "two files mapping to one name", f"{BAD}::test_two_files_with_one_name_stop_the_run_naming_both"),

@@ -18,6 +18,9 @@ from doodlewalk.workflow.drawings import (NAME_PATTERN, DrawingsError, check_apa
         ("my drawing (2).jpeg", "my_drawing_2"),
         ("🐱.png", "drawing"),
         ("already_safe-name.png", "already_safe-name"),
+        ("Zoe\u0301.png", "zoe"),  # decomposed (NFD, as macOS writes names) and composed give one name
+        ("Zo\u00e9.png", "zoe"),
+        ("\uff21\uff22.png", "ab"),  # full-width letters (NFKD compatibility forms)
     ],
 )
 def test_names_are_made_safe(filename, name):
