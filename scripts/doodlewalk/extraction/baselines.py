@@ -4,6 +4,7 @@ import cv2
 import numpy as np
 
 from doodlewalk.extraction.gaps import fill_enclosed
+from doodlewalk.extraction.ink import background_gaussian
 
 
 def largest_component(mask: np.ndarray) -> np.ndarray:
@@ -14,16 +15,16 @@ def largest_component(mask: np.ndarray) -> np.ndarray:
     return labels == 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
 
 
-def background_gaussian(gray: np.ndarray, k: float = 3.0, rounds: int = 10) -> tuple[float, float]:
-    """Mean and standard deviation of the background's gray levels, robustly (sigma clipping).
+def clipped_background_gaussian(gray: np.ndarray, k: float = 3.0, rounds: int = 10) -> tuple[float, float]:
+    """Mean and standard deviation of the background's gray levels, by sigma clipping.
 
     The page dominates a photo of a drawing, but ink, a table or a shadow would pull a plain mean
-    and widen a plain deviation. Start from the median and the scaled median absolute deviation
-    (the dominant mode), then refit on the pixels within ``k`` sigma until the fit settles.
+    and widen a plain deviation. Start from the dominant mode (the median and scaled MAD of
+    :func:`~doodlewalk.extraction.ink.background_gaussian`), then refit on the pixels within
+    ``k`` sigma until the fit settles.
     """
     values = gray.astype(np.float64).ravel()
-    mean = float(np.median(values))
-    sigma = 1.4826 * float(np.median(np.abs(values - mean)))
+    mean, sigma = background_gaussian(gray)
     for _ in range(rounds):
         inliers = values[np.abs(values - mean) <= k * max(sigma, 0.5)]
         if len(inliers) < 2:
@@ -39,12 +40,12 @@ def background_gaussian(gray: np.ndarray, k: float = 3.0, rounds: int = 10) -> t
 def baseline_gray_gaussian(rgb: np.ndarray, k: float = 3.0) -> np.ndarray:
     """The paper's method: a grayscale Gaussian of the background, pixels beyond ``k`` sigma kept.
 
-    The Gaussian is fitted to the background (:func:`background_gaussian`: the dominant mode,
+    The Gaussian is fitted to the background (:func:`clipped_background_gaussian`: the dominant mode,
     refined by sigma clipping), not to every pixel; the largest far-off component is kept and its
     holes filled (boolean, same size as ``rgb``).
     """
     gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.float32)
-    mean, sigma = background_gaussian(gray, k)
+    mean, sigma = clipped_background_gaussian(gray, k)
     far = np.abs(gray - mean) > k * sigma
     return fill_enclosed(largest_component(far), 0)
 

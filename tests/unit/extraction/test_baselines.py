@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from doodlewalk.extraction.baselines import background_gaussian, baseline_gray_gaussian
+from doodlewalk.extraction.baselines import baseline_gray_gaussian, clipped_background_gaussian
 from test_extraction import draw_outline_person, iou, paper
 
 
@@ -13,7 +13,7 @@ def test_the_background_gaussian_ignores_ink_and_a_dark_table():
     gray[:, :100] = rng.normal(20.0, 5.0, (400, 100))  # the table beside the page
     ink = rng.random(gray.shape) < 0.15
     gray[ink] = 60.0
-    mean, sigma = background_gaussian(gray.astype(np.float32))
+    mean, sigma = clipped_background_gaussian(gray.astype(np.float32))
     assert abs(mean - 200.0) < 1.0 and abs(sigma - 3.0) < 0.5
     # The plain statistics of every pixel, which the baseline used to take, are far off.
     assert abs(gray.mean() - 200.0) > 30 and gray.std() > 20
