@@ -41,6 +41,17 @@ extraction:
   # Ink along the photo's border (a table, the paper's edge, a shadow's rim)
   # within this fraction of the shorter side is not drawing.
   border_band_fraction: 0.08
+  # A table or floor around the page: where the paper's estimated whiteness is
+  # below this share of its median along the border, with its rim of the
+  # table's colour up to this far (fraction of the longer side).
+  off_paper_ratio: 0.35
+  off_paper_margin: 0.03
+  # A pencil or eraser lying on the page and running off it: ink at the border
+  # that is this many stroke half-widths thick, this solid, and reaches this far
+  # (fraction of the shorter side) into the photo.
+  object_stroke_widths: 2.5
+  object_min_solidity: 0.85
+  object_min_length: 0.15
   # Pieces this close (fraction of the character's size) are one character.
   join_fraction: 0.01
   # Pieces smaller than this fraction of the largest piece are specks.

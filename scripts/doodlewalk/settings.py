@@ -52,6 +52,18 @@ class ExtractionSettings:
     border_band_fraction: ink lying mostly within this fraction of the shorter
         image side from the border, and running along it, is the photo's
         surroundings (table, paper edge, shadow rim), not drawing.
+    off_paper_ratio: where the paper's estimated whiteness is below this
+        fraction of its median and the region reaches the photo's border, the
+        photo shows a table or floor, not paper: its ink is not drawing.
+    off_paper_margin: that region is grown by this fraction of the working
+        copy's longer side, to take the rim where table and page meet.
+    object_stroke_widths: an object lying on the page and running off the
+        border (a pencil, an eraser) is ink that survives an opening by this
+        many of the drawing's stroke half-widths.
+    object_min_solidity: such an object's core fills at least this fraction of
+        its convex hull (a bar, a block), and it reaches at least
+        object_min_length of the photo's shorter side into the photo from the
+        border it crosses (a shoe cut off by the photo's edge does not).
     join_fraction: pieces closer than this (fraction of the character's size)
         belong to one character.
     speck_fraction: pieces smaller than this fraction of the largest piece's
@@ -93,6 +105,11 @@ class ExtractionSettings:
     end_gap_fraction: float = 0.15
     edge_margin_px: int = 2
     border_band_fraction: float = 0.08
+    off_paper_ratio: float = 0.35
+    off_paper_margin: float = 0.03
+    object_stroke_widths: float = 2.5
+    object_min_solidity: float = 0.85
+    object_min_length: float = 0.15
     join_fraction: float = 0.01
     speck_fraction: float = 0.01
     min_character_fraction: float = 0.03

@@ -109,6 +109,36 @@ properties:
         maximum: 0.5
         description: Ink lying mostly within this fraction of the shorter image side from the border, and running along a quarter of a side or more, is the photo's surroundings (a table, the paper's edge, a shadow's rim), not drawing.
         default: 0.08
+      off_paper_ratio:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Where the paper's estimated whiteness is below this fraction of its median, and the region runs along the photo's border for a fifth of its shorter side, the photo shows a table or floor, not paper; its ink is not drawing.
+        default: 0.35
+      off_paper_margin:
+        type: number
+        minimum: 0
+        maximum: 0.2
+        description: Near that region, as far as this fraction of the working copy's longer side, pixels of the table's colour belong to the table (its rim where it meets the page).
+        default: 0.03
+      object_stroke_widths:
+        type: number
+        minimum: 0
+        maximum: 20
+        description: An object lying on the page and running off the border (a pencil, an eraser) is ink touching the border that survives an opening by this many of the drawing's stroke half-widths (0 turns this off).
+        default: 2.5
+      object_min_solidity:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Such an object's core fills at least this fraction of its convex hull (a bar, a block).
+        default: 0.85
+      object_min_length:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Such an object reaches at least this fraction of the photo's shorter side into the photo from the border it crosses (a shoe that the photo's edge cuts off does not).
+        default: 0.15
       join_fraction:
         type: number
         minimum: 0

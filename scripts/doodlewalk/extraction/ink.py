@@ -5,8 +5,12 @@ strength is modelled as a robust Gaussian, and ink is kept with hysteresis; ink 
 are the photo's surroundings (a table, the paper's edge) are told apart from the drawing.
 """
 
+from typing import Callable
+
 import cv2
 import numpy as np
+
+from doodlewalk.extraction.morphology import disk
 
 
 def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
@@ -66,9 +70,123 @@ def ink_strength(rgb: np.ndarray, window_px: int) -> np.ndarray:
     A saturated colour scores high even when it is light: yellow crayon's blue
     channel is far below the paper's.
     """
+    return ink_strength_and_paper(rgb, window_px)[0]
+
+
+def ink_strength_and_paper(rgb: np.ndarray, window_px: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`ink_strength` and the paper's whiteness it is measured against (:func:`paper_level`)."""
     white = whiteness(rgb, paper_tint(rgb))
     level = paper_level(white, window_px)
-    return np.clip(1.0 - white / level, 0.0, 1.0).astype(np.float32)
+    return np.clip(1.0 - white / level, 0.0, 1.0).astype(np.float32), level
+
+
+def off_paper(level: np.ndarray, ratio: float) -> np.ndarray:
+    """Where the photo shows no paper: a table or floor around the page, reaching the photo's border.
+
+    The paper's estimated whiteness (:func:`paper_level`) there is below ``ratio`` times
+    its median over the photo. Light falling off across a page, or a hand's soft shadow,
+    dims the paper to about half; a table's wood or a dark floor is darker still. Only
+    regions that run along the photo's border for at least a fifth of its shorter side
+    count: the page lies inside the photo, and what surrounds it runs off the border. A
+    large, dark, filled shape drawn on the page, where the estimate dips too, is not taken
+    for the table, even where the photo's edge cuts it off.
+    """
+    dark = (level < ratio * float(np.median(level))).astype(np.uint8)
+    count, regions = cv2.connectedComponents(dark, connectivity=8)
+    if count <= 1:
+        return np.zeros(level.shape, dtype=bool)
+    frame = np.zeros(level.shape, dtype=bool)
+    frame[0, :] = frame[-1, :] = frame[:, 0] = frame[:, -1] = True
+    keep = np.bincount(regions[frame], minlength=count) >= min(level.shape) / 5
+    keep[0] = False
+    return keep[regions]
+
+
+def table_region(rgb: np.ndarray, off: np.ndarray, reach_px: int, min_tolerance: float = 0.1) -> np.ndarray:
+    """:func:`off_paper` made sharp: also the pixels within ``reach_px`` of it that have the table's colour.
+
+    The paper's estimate is smooth, so the region where it is low starts some way past the
+    table's true edge. Near the region, a pixel belongs to the table when its colour lies
+    within three robust deviations (at least ``min_tolerance``) of the region's median
+    colour: the table's rim goes with the table, and a character's feet drawn in another
+    colour stay on the page.
+    """
+    if not off.any():
+        return off
+    colours = rgb[off][::7]  # a sample is enough for the median and the spread
+    median = np.median(colours, axis=0)
+    spread = np.median(np.sqrt(((colours - median) ** 2).sum(axis=1)))
+    tolerance = max(min_tolerance, 3.0 * 1.4826 * float(spread))
+    near = (cv2.distanceTransform((~off).astype(np.uint8), cv2.DIST_L2, 3) <= max(1, reach_px)) & ~off
+    table = off.copy()
+    table[near] = ((rgb[near] - median) ** 2).sum(axis=1) <= tolerance ** 2
+    return cv2.dilate(table.astype(np.uint8), disk(2)).astype(bool)
+
+
+def stroke_radius(ink: np.ndarray) -> float:
+    """The drawing's typical stroke half-width in pixels: the median distance to the paper along the strokes' middles.
+
+    Measured along the thinned strokes, each stroke counts by its length, so a thin
+    outline drawn all around a big filled patch still sets the typical stroke."""
+    if not ink.any():
+        return 1.0
+    middles = cv2.ximgproc.thinning(ink.astype(np.uint8) * 255) > 0
+    padded = np.pad(ink.astype(np.uint8), 1)
+    distance = cv2.distanceTransform(padded, cv2.DIST_L2, 3)[1:-1, 1:-1]
+    return max(1.0, float(np.median(distance[middles]))) if middles.any() else 1.0
+
+
+def border_objects(ink: np.ndarray, radius: int | Callable[[], int], min_solidity: float,
+                   min_length: float) -> np.ndarray:
+    """Solid objects lying on the page and running off the photo's border: a pencil, an eraser, a ruler.
+
+    Such an object is thicker than the drawing's strokes. Ink that touches the border
+    is opened by a disk of ``radius`` pixels (a few stroke half-widths): thin strokes,
+    even a character's legs standing on the object, vanish, and what is left of the
+    object is its solid core. A core counts when it crosses the border with at least
+    its opening's width, is solid (its area at least ``min_solidity`` of its convex
+    hull's: bars and blocks are, a filled character with limbs is not) and reaches far
+    into the photo (at least ``min_length`` of its shorter side from the side it crosses:
+    a character's shoe or hand that the photo's edge cuts off does not). Returns the cores, grown by two
+    pixels to take their rim: the strokes touching them stay ink. ``radius`` may be a
+    function giving it, called only when some ink touches the border.
+    """
+    rows, cols = ink.shape
+    frame = np.zeros((rows, cols), dtype=bool)
+    frame[:2, :] = frame[-2:, :] = frame[:, :2] = frame[:, -2:] = True
+    if not (ink & frame).any():
+        return np.zeros((rows, cols), dtype=bool)
+    if callable(radius):
+        radius = radius()
+    count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+    touching = np.unique(pieces[frame & ink])
+    touching = touching[touching > 0]
+    objects = np.zeros((rows, cols), dtype=bool)
+    if len(touching) == 0 or radius < 1:
+        return objects
+    selected = np.isin(pieces, touching).astype(np.uint8)
+    # Padded by reflection, so a core running off the border stays whole at the border.
+    pad = radius + 1
+    padded = cv2.copyMakeBorder(selected, pad, pad, pad, pad, cv2.BORDER_REPLICATE)
+    cores = cv2.morphologyEx(padded, cv2.MORPH_OPEN, disk(radius))[pad:-pad, pad:-pad]
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(cores, connectivity=8)
+    crossing = np.bincount(labels[frame], minlength=count)
+    sides = [(labels[:2], stats[:, cv2.CC_STAT_HEIGHT]), (labels[-2:], stats[:, cv2.CC_STAT_HEIGHT]),
+             (labels[:, :2], stats[:, cv2.CC_STAT_WIDTH]), (labels[:, -2:], stats[:, cv2.CC_STAT_WIDTH])]
+    # How far a core reaches into the photo from a side it crosses.
+    depth = np.zeros(count, dtype=np.int64)
+    for side, extent in sides:
+        crosses = np.bincount(side.ravel(), minlength=count) > 0
+        depth = np.maximum(depth, np.where(crosses, extent, 0))
+    for label in range(1, count):
+        if crossing[label] < 2 * radius or depth[label] < min_length * min(rows, cols):
+            continue
+        core = labels == label
+        contours, _ = cv2.findContours(core.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        hull = cv2.contourArea(cv2.convexHull(np.concatenate(contours)))
+        if stats[label, cv2.CC_STAT_AREA] >= min_solidity * max(1.0, hull):
+            objects |= core
+    return cv2.dilate(objects.astype(np.uint8), disk(2)).astype(bool) & ink
 
 
 def background_gaussian(strength: np.ndarray) -> tuple[float, float]:

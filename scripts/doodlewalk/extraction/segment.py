@@ -5,7 +5,17 @@ import numpy as np
 
 from doodlewalk.extraction.candidates import group_pieces, score_candidates
 from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, fill_enclosed
-from doodlewalk.extraction.ink import background_gaussian, border_bands, hysteresis, ink_strength, working_copy
+from doodlewalk.extraction.ink import (
+    background_gaussian,
+    border_bands,
+    border_objects,
+    hysteresis,
+    ink_strength_and_paper,
+    off_paper,
+    table_region,
+    stroke_radius,
+    working_copy,
+)
 from doodlewalk.extraction.morphology import disk
 from doodlewalk.extraction.errors import RefusedDrawing
 from doodlewalk.settings import ExtractionSettings
@@ -95,7 +105,7 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
                 f"no paper found: the photo is dark all over (median brightness {brightness} of 255); "
                 "photograph the drawing on light paper in good light"
             )
-        strength = ink_strength(work, max(3, round(settings.paper_window * long_side)))
+        strength, paper = ink_strength_and_paper(work, max(3, round(settings.paper_window * long_side)))
         strength = cv2.GaussianBlur(strength, (0, 0), 0.7)
         mean, sigma = background_gaussian(strength)
         high = mean + max(settings.ink_sigma_high * sigma, settings.ink_floor_high)
@@ -134,7 +144,16 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         canvas = None
         if outside is not None:
             canvas = cv2.resize(outside.astype(np.uint8), (cols, rows), interpolation=cv2.INTER_NEAREST) > 0
-        surroundings = border_bands(ink, settings.border_band_fraction, canvas)
+        # What is not the drawing: the table around the page (with the rim where it meets the
+        # page, so that a character standing on it is cut free), objects lying on the page and
+        # running off the border, then ink pieces that run along the border.
+        table = table_region(work, off_paper(paper, settings.off_paper_ratio),
+                             round(settings.off_paper_margin * long_side))
+        surroundings = ink & table
+        drawn = ink & ~surroundings
+        surroundings |= border_objects(drawn, lambda: round(settings.object_stroke_widths * stroke_radius(drawn)),
+                                       settings.object_min_solidity, settings.object_min_length)
+        surroundings |= border_bands(ink & ~surroundings, settings.border_band_fraction, canvas)
         ink &= ~surroundings
         stats["surroundings_fraction"] = round(float(np.count_nonzero(surroundings)) / ink.size, 5)
         # First pass with a small gap finds the character's size; the second

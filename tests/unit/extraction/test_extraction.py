@@ -331,3 +331,96 @@ def test_a_photo_without_alpha_says_so():
     record = extract(REPO / "study" / "drawings" / "03_quadruped_marker.jpg", SETTINGS, with_sprite=False)["record"]
     assert record["alpha"] == {"present": False, "used": False,
                                "reason": "the photo has no alpha channel, or an opaque one"}
+
+
+# A character touching something at the photo's border (issue 13): the object is cut away, the
+# character kept whole.
+
+
+def test_a_character_standing_on_a_table_edge_is_cut_free_of_the_table(tmp_path):
+    """Regression: the table and the feet on it were one ink piece running along the border,
+    and the whole piece, character included, was taken for the photo's surroundings."""
+    rng = np.random.default_rng(11)
+    page = paper(seed=11)
+    truth = draw_outline_person(page, (120, 40, 160))  # the legs end at row 540
+    wood = np.clip(rng.normal(110, 20, (600, 800, 3)) * np.array([1.0, 0.68, 0.42]), 0, 255).astype(np.uint8)
+    page[541:] = wood[541:]
+    mask = extract(save_jpeg(tmp_path, "on_table.jpg", page), SETTINGS)["mask"]
+    assert iou(mask, truth) > 0.9
+    assert not mask[560:].any(), "no part of the table is the character"
+
+
+@pytest.mark.parametrize("shape", [
+    "pencil",
+    "eraser",
+    pytest.param("wide eraser", marks=pytest.mark.xfail(strict=True, reason=(
+        "known limit: an object wider than the paper's estimation window (3 % of the photo) dims "
+        "that estimate inside it, so only its outline is ink, and an outline is not a solid core"))),
+])
+def test_an_object_lying_on_the_page_and_running_off_it_is_not_the_character(tmp_path, shape):
+    """Regression: a pencil or an eraser touching the character's foot and running off the photo
+    joined the character, which grew a long 'leg' to the border."""
+    page = paper(seed=12)
+    truth = draw_outline_person(page, (30, 30, 160))
+    drawn = np.zeros(page.shape[:2], np.uint8)
+    # The page is about 0.26 mm per pixel: the outline is a 1.3 mm marker line, a pencil is 6 mm wide.
+    if shape == "pencil":  # a yellow bar from the right foot to the right border
+        cv2.line(drawn, (470, 550), (800, 600), 1, 24)
+        colour = (210, 170, 30)
+    else:  # a pink block, 0.6 (or 2) by 8 cm, from the left foot off the left border
+        top = 490 if shape == "wide eraser" else 544
+        cv2.rectangle(drawn, (0, top), (329, 566), 1, -1)
+        colour = (200, 90, 110)
+    page[drawn > 0] = colour
+    mask = extract(save_jpeg(tmp_path, f"{shape.replace(' ', '_')}.jpg", page), SETTINGS)["mask"]
+    assert iou(mask, truth) > 0.9
+    assert np.count_nonzero(mask & (drawn > 0) & ~truth) < 0.05 * np.count_nonzero(drawn), "the object is not kept"
+
+
+def test_a_character_cut_off_by_the_photos_edge_keeps_its_cut_parts(tmp_path):
+    """A filled shoe that the photo's bottom edge cuts off is the character's, not an object lying
+    on the page: it is solid and runs off the border, but it is short."""
+    page = paper(seed=13)
+    truth = draw_outline_person(page, (30, 30, 160))
+    shoe = np.zeros(page.shape[:2], np.uint8)
+    cv2.ellipse(shoe, (350, 590), (40, 25), 0, 0, 360, 1, -1)
+    shoe[540:] |= 0
+    cv2.rectangle(shoe, (335, 540), (362, 570), 1, -1)
+    page[shoe > 0] = (30, 30, 160)
+    mask = extract(save_jpeg(tmp_path, "cut_off.jpg", page), SETTINGS)["mask"]
+    assert np.count_nonzero(mask & (shoe > 0)) > 0.9 * np.count_nonzero(shoe)
+
+
+def test_the_table_is_where_the_page_is_darker_than_a_shadow_and_meets_the_border():
+    from doodlewalk.extraction.ink import off_paper, table_region
+
+    level = np.full((200, 300), 0.8, np.float32)
+    level[150:] = 0.2  # a table along the bottom
+    level[40:80, 100:160] = 0.2  # a dark patch inside the page (a big filled shape): not the table
+    level[:150, :60] = 0.45  # a soft shadow at the left
+    level[:20, 250:270] = 0.2  # a dark shape the photo's top edge cuts off: not the table
+    off = off_paper(level, 0.35)
+    assert off[150:].all() and not off[:150].any()
+    rgb = np.full((200, 300, 3), 0.85, np.float32)
+    rgb[145:] = (0.5, 0.35, 0.2)  # the wood starts 5 px above where the estimate says
+    rgb[140:150, 100:110] = (0.3, 0.1, 0.5)  # a purple foot standing on it
+    table = table_region(rgb, off, 10)
+    assert table[150:].all() and table[145:, 115:].all(), "the rim of wood above the estimated edge goes with the table"
+    assert not table[:142, 100:110].any() and not table[:143].any()
+
+
+HARD_CASES = REPO / "study" / "hard_cases"
+
+
+@pytest.mark.parametrize("name", [
+    "h09_touching_person_marker", "h10_touching_quadruped_crayon",
+    "h11_touching_stick_figure_pencil", "h12_touching_bird_marker",
+])
+def test_hard_cases_characters_touching_an_object_are_cut_without_it(name):
+    """Golden check on the hard cases' truth (study/hard_cases): the table, pencil or eraser the
+    character touches is not in its mask (before: the table took the person whole, IoU 0)."""
+    truth = np.array(Image.open(HARD_CASES / "ground_truth" / f"{name}.png")) > 127
+    mask = extract(HARD_CASES / "drawings" / f"{name}.jpg", SETTINGS, with_sprite=False)["mask"] > 0
+    near_truth = cv2.dilate(truth.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+    assert np.count_nonzero(mask & ~near_truth) < 0.05 * np.count_nonzero(truth)
+    assert np.count_nonzero(mask & truth) > 0.85 * np.count_nonzero(truth)
