@@ -5,8 +5,6 @@ strength is modelled as a robust Gaussian, and ink is kept with hysteresis; ink 
 are the photo's surroundings (a table, the paper's edge) are told apart from the drawing.
 """
 
-from typing import Callable
-
 import cv2
 import numpy as np
 
@@ -64,17 +62,13 @@ def paper_level(white: np.ndarray, window_px: int) -> np.ndarray:
     return np.maximum(field, 1.0 / 255.0)
 
 
-def ink_strength(rgb: np.ndarray, window_px: int) -> np.ndarray:
-    """Ink strength per pixel, 0 on paper to 1 for black: ``1 - whiteness / paper whiteness``, clipped.
-
-    A saturated colour scores high even when it is light: yellow crayon's blue
-    channel is far below the paper's.
-    """
-    return ink_strength_and_paper(rgb, window_px)[0]
-
-
 def ink_strength_and_paper(rgb: np.ndarray, window_px: int) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`ink_strength` and the paper's whiteness it is measured against (:func:`paper_level`)."""
+    """Ink strength per pixel, 0 on paper to 1 for black (``1 - whiteness / paper whiteness``,
+    clipped), and the paper's whiteness it is measured against (:func:`paper_level`).
+
+    A saturated colour scores high even when it is light: yellow crayon's blue channel is far
+    below the paper's.
+    """
     white = whiteness(rgb, paper_tint(rgb))
     level = paper_level(white, window_px)
     return np.clip(1.0 - white / level, 0.0, 1.0).astype(np.float32), level
@@ -136,28 +130,26 @@ def stroke_radius(ink: np.ndarray) -> float:
     return max(1.0, float(np.median(distance[middles]))) if middles.any() else 1.0
 
 
-def border_objects(ink: np.ndarray, radius: int | Callable[[], int], min_solidity: float,
-                   min_length: float) -> np.ndarray:
+def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, min_length: float) -> np.ndarray:
     """Solid objects lying on the page and running off the photo's border: a pencil, an eraser, a ruler.
 
     Such an object is thicker than the drawing's strokes. Ink that touches the border
-    is opened by a disk of ``radius`` pixels (a few stroke half-widths): thin strokes,
+    is opened by a disk of a few stroke half-widths: thin strokes,
     even a character's legs standing on the object, vanish, and what is left of the
     object is its solid core. A core counts when it crosses the border with at least
     its opening's width, is solid (its area at least ``min_solidity`` of its convex
     hull's: bars and blocks are, a filled character with limbs is not) and reaches far
     into the photo (at least ``min_length`` of its shorter side from the side it crosses:
     a character's shoe or hand that the photo's edge cuts off does not). Returns the cores, grown by two
-    pixels to take their rim: the strokes touching them stay ink. ``radius`` may be a
-    function giving it, called only when some ink touches the border.
+    pixels to take their rim: the strokes touching them stay ink. The opening's radius is
+    ``stroke_widths`` times :func:`stroke_radius`, measured only when some ink touches the border.
     """
     rows, cols = ink.shape
     frame = np.zeros((rows, cols), dtype=bool)
     frame[:2, :] = frame[-2:, :] = frame[:, :2] = frame[:, -2:] = True
     if not (ink & frame).any():
         return np.zeros((rows, cols), dtype=bool)
-    if callable(radius):
-        radius = radius()
+    radius = round(stroke_widths * stroke_radius(ink))
     count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
     touching = np.unique(pieces[frame & ink])
     touching = touching[touching > 0]

@@ -13,7 +13,6 @@ from doodlewalk.extraction.ink import (
     ink_strength_and_paper,
     off_paper,
     table_region,
-    stroke_radius,
     working_copy,
 )
 from doodlewalk.extraction.morphology import disk
@@ -150,8 +149,7 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         table = table_region(work, off_paper(paper, settings.off_paper_ratio),
                              round(settings.off_paper_margin * long_side))
         surroundings = ink & table
-        drawn = ink & ~surroundings
-        surroundings |= border_objects(drawn, lambda: round(settings.object_stroke_widths * stroke_radius(drawn)),
+        surroundings |= border_objects(ink & ~surroundings, settings.object_stroke_widths,
                                        settings.object_min_solidity, settings.object_min_length)
         surroundings |= border_bands(ink & ~surroundings, settings.border_band_fraction, canvas)
         ink &= ~surroundings
