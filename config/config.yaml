@@ -220,6 +220,13 @@ evolution:
   # many walking (8/13); 2 s / 0.10 walked fewer (6/13). study/MEASUREMENTS.md.
   rest_seconds: 3.0
   rest_distance_fraction: 0.15
+  # Not in the paper: at lag_checks times spread evenly over the run (2: at 5 s
+  # and 10 s), a run whose root has advanced less than the previous generation's
+  # lag_quantile of the advance at that time ends as a lag, scored as far as it
+  # got (0: off). On 3 drawings at the paper's setting it simulated 28-30 %
+  # fewer creature-steps; study/MEASUREMENTS.md has the full run.
+  lag_checks: 2
+  lag_quantile: 0.5
   touch_every: 4
   check_every: 15
   failure_score: 0.0

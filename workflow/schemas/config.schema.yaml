@@ -578,6 +578,28 @@ properties:
         maximum: 1
         description: The at-rest rule's distance, as a fraction of the body's size (see rest_seconds).
         default: 0.15
+      lag_checks:
+        type: integer
+        minimum: 0
+        description: >
+          Lag checks, the median stopping rule of hyperparameter search (Golovin et al., Google
+          Vizier, 2017) applied to runs: at lag_checks times spread evenly over the run (2: at a
+          third and two thirds of it), a run whose root has advanced less (either way) than the
+          previous generation's lag_quantile of the advance at that time ends there as a lag,
+          scored like a fall (distance times pose factor times the share of the run it lived).
+          Such a run would most likely have ranked in the generation's lower part, where it
+          still counts in the tournaments; it is never the evolution's best (the best is always
+          a run that was not cut short for lagging, so its replay is the run scored). The first
+          generation has no thresholds. Not in the paper; 0 turns it off.
+        default: 2
+      lag_quantile:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: >
+          The lag checks' threshold: this quantile of the previous generation's advance at each
+          check (0.5: its median).
+        default: 0.5
       touch_every:
         type: integer
         minimum: 1

@@ -65,8 +65,9 @@ properties:
             turned too far; jitter: a joint reversed too often; speed, height: an exploit of the
             physics; touch: a carried part, such as the trunk or the head, touched the ground;
             crouch: the part drawn highest sank below evolution.min_stature_fraction of its height;
-            rest: the body stayed put for evolution.rest_seconds).
-          enum: [completed, flip, jitter, speed, height, touch, crouch, rest]
+            rest: the body stayed put for evolution.rest_seconds; lag: the body had advanced less than
+            the previous generation's runs at a lag check, never the chosen run's end).
+          enum: [completed, flip, jitter, speed, height, touch, crouch, rest, lag]
         end_time_s: {type: number, minimum: 0, description: When the run ended by those rules (s); the replay's length if completed.}
   fps:
     description: Frames per second of the frame arrays (divides the physics' steps per second).

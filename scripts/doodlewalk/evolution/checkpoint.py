@@ -24,7 +24,7 @@ CHECKPOINT_NAME = "evolution.checkpoint.npz"
 
 CHECKPOINT_KEYS = ("key", "generations_done", "best_fitness", "mean_fitness", "median_fitness", "early_ends",
                    "creature_steps", "best_weights", "best_so_far", "best_distance_m", "best_generation", "optimizer_state",
-                   "remembered_genomes", "remembered_results")
+                   "remembered_genomes", "remembered_results", "lag_thresholds")
 
 
 def checkpoint_path(genome_path: str | Path) -> Path:

@@ -10,7 +10,7 @@ import numpy as np
 
 from doodlewalk.physics.body import Plan
 from doodlewalk.physics.settings import full_settings
-from doodlewalk.physics.simulation import Evaluation, evaluate, simulate
+from doodlewalk.physics.simulation import Evaluation, simulate
 
 _WORKER: dict[str, Any] = {}
 POOL_FRACTION = 1.0
@@ -21,9 +21,9 @@ def _worker_init(plan: Plan, settings: dict, counter) -> None:
     _WORKER["plan"], _WORKER["settings"], _WORKER["counter"] = plan, settings, counter
 
 
-def _worker_evaluate(task: tuple[np.ndarray, int]) -> tuple[np.ndarray, Evaluation]:
+def _worker_evaluate(task: tuple[np.ndarray, int, np.ndarray | None]) -> tuple[np.ndarray, Evaluation]:
     """Simulate genomes taken from the generation's shared counter, at most ``pool_size`` at a time."""
-    genomes, pool_size = task
+    genomes, pool_size, lag_thresholds = task
     counter, n = _WORKER["counter"], len(genomes)
     taken: list[int] = []
 
@@ -36,7 +36,8 @@ def _worker_evaluate(task: tuple[np.ndarray, int]) -> tuple[np.ndarray, Evaluati
         taken.append(i)
         return i
 
-    evaluation, _ = simulate(_WORKER["plan"], genomes, _WORKER["settings"], take=take, pool_size=pool_size)
+    evaluation, _ = simulate(_WORKER["plan"], genomes, _WORKER["settings"], take=take, pool_size=pool_size,
+                             lag_thresholds=lag_thresholds)
     rows = np.array(taken, dtype=int)
     return rows, Evaluation(*(getattr(evaluation, f)[rows] for f in Evaluation.FIELDS))
 
@@ -54,6 +55,10 @@ class PopulationEvaluator:
     (:data:`POOL_FRACTION`). Since every individual has its own world and its own step count,
     which process simulates it, when, and beside whom, changes no fitness. Use as a context
     manager (closes the pool).
+
+    A genome equal to one of the previous generation's is not simulated again: it takes that
+    result, lag checks included (a repeat keeps the run it had under the thresholds of its
+    first generation).
     """
 
     def __init__(self, plan: Plan, settings: Mapping[str, Any], processes: int = 1,
@@ -70,7 +75,7 @@ class PopulationEvaluator:
             self._pool = context.Pool(self.processes, initializer=_worker_init,
                                       initargs=(self.plan, self.settings, self._counter))
 
-    def __call__(self, genomes: np.ndarray) -> Evaluation:
+    def __call__(self, genomes: np.ndarray, lag_thresholds: np.ndarray | None = None) -> Evaluation:
         genomes = np.ascontiguousarray(genomes, dtype=float)
         keys = [row.tobytes() for row in genomes]
         first: dict[bytes, int] = {}
@@ -79,7 +84,7 @@ class PopulationEvaluator:
         new = [r for key, r in first.items() if key not in self._known]
         fresh: dict[bytes, Evaluation] = {}
         if new:
-            simulated = self._simulate(genomes[new])
+            simulated = self._simulate(genomes[new], lag_thresholds)
             fresh = {keys[r]: Evaluation(*(getattr(simulated, f)[j:j + 1] for f in Evaluation.FIELDS))
                      for j, r in enumerate(new)}
         parts = []
@@ -97,28 +102,32 @@ class PopulationEvaluator:
 
     def remembered(self) -> tuple[np.ndarray, np.ndarray]:
         """The results kept for repeats: genomes (K, n_weights) and a table (K, fields) of their
-        :class:`Evaluation` fields (in ``Evaluation.FIELDS`` order, as float64), for a checkpoint."""
+        :class:`Evaluation` fields (in ``Evaluation.FIELDS`` order, as float64; ``advance`` last,
+        one column per lag check), for a checkpoint."""
         if not self._known:
-            return np.zeros((0, 0)), np.zeros((0, len(Evaluation.FIELDS)))
+            return np.zeros((0, 0)), np.zeros((0, len(Evaluation.FIELDS) - 1))
         genomes = np.stack([np.frombuffer(key, dtype=float) for key in self._known])
-        table = np.array([[float(getattr(e, f)[0]) for f in Evaluation.FIELDS] for e in self._known.values()])
+        table = np.array([[float(getattr(e, f)[0]) for f in Evaluation.FIELDS[:-1]] + list(e.advance[0])
+                          for e in self._known.values()])
         return genomes, table
 
     def remember(self, genomes: np.ndarray, table: np.ndarray) -> None:
         """Keep the results of :meth:`remembered` (from a checkpoint) for repeats."""
         counts = ("cause", "steps")  # the integer fields
+        scalars = Evaluation.FIELDS[:-1]
         self._known = {
             np.ascontiguousarray(g, dtype=float).tobytes():
                 Evaluation(*(np.array([row[c]], dtype=int if f in counts else float)
-                             for c, f in enumerate(Evaluation.FIELDS)))
+                             for c, f in enumerate(scalars)), np.array([row[len(scalars):]], dtype=float))
             for g, row in zip(np.asarray(genomes, float), np.asarray(table, float))}
 
-    def _simulate(self, genomes: np.ndarray) -> Evaluation:
+    def _simulate(self, genomes: np.ndarray, lag_thresholds: np.ndarray | None) -> Evaluation:
         if self._pool is None or len(genomes) < 2:
-            return evaluate(self.plan, genomes, self.settings)
+            return simulate(self.plan, genomes, self.settings, lag_thresholds=lag_thresholds)[0]
         self._counter.value = 0
         pool_size = max(int(math.ceil(self.pool_fraction * len(genomes) / self.processes)), 1)
-        parts = self._pool.map(_worker_evaluate, [(genomes, pool_size)] * self.processes, chunksize=1)
+        parts = self._pool.map(_worker_evaluate, [(genomes, pool_size, lag_thresholds)] * self.processes,
+                               chunksize=1)
         rows = np.concatenate([r for r, _ in parts])
         merged = Evaluation.concatenate([e for _, e in parts])
         order = np.argsort(rows)

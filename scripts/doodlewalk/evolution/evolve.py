@@ -19,7 +19,7 @@ from doodlewalk.formats.files import remove_partial
 from doodlewalk.physics.body import plan_creature
 from doodlewalk.physics.controller import network_layout
 from doodlewalk.physics.settings import full_settings, settings_json
-from doodlewalk.physics.simulation import CAUSES
+from doodlewalk.physics.simulation import CAUSES, LAG
 
 
 def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed: int, processes: int = 1,
@@ -46,6 +46,7 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         steps = np.zeros(generations, dtype=np.int64)
         best_weights, best_fitness, best_distance, best_generation = np.zeros(layout.n_weights), -np.inf, 0.0, -1
         first = 0
+        lag_thresholds = None
     else:
         optimizer = saved["optimizer"]
         best, mean, median = saved["best_fitness"], saved["mean_fitness"], saved["median_fitness"]
@@ -54,6 +55,7 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         best_weights, best_fitness = saved["best_weights"], float(saved["best_so_far"])
         best_distance, best_generation = float(saved["best_distance_m"]), int(saved["best_generation"])
         first = int(saved["generations_done"])
+        lag_thresholds = saved["lag_thresholds"] if len(saved["lag_thresholds"]) else None
         if log is not None:
             log(f"resuming from {checkpoint} after generation {first}/{generations}")
     with PopulationEvaluator(plan, settings, processes, pool_fraction) as evaluate_population:
@@ -62,14 +64,20 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         for g in range(first, generations):
             genomes = optimizer.ask()
             repeats_before = evaluate_population.repeats
-            result = evaluate_population(genomes)
+            result = evaluate_population(genomes, lag_thresholds)
             optimizer.tell(genomes, result.fitness)
             fitness = result.fitness
-            i = int(np.argmax(fitness))
-            best[g], mean[g], median[g] = fitness[i], fitness.mean(), np.median(fitness)
+            best[g], mean[g], median[g] = fitness.max(), fitness.mean(), np.median(fitness)
             ends[g] = np.bincount(result.cause, minlength=len(CAUSES))
             steps[g] = int(result.steps.sum())
-            if fitness[i] > best_fitness:
+            if result.advance.shape[1]:
+                # The next generation's lag thresholds: this one's quantile of the advance at each check.
+                lag_thresholds = np.quantile(result.advance, float(evolution["lag_quantile"]), axis=0)
+            # The best so far is a run that was not cut short for lagging, so that its replay
+            # (which has no thresholds) is the run that was scored.
+            eligible = np.where(result.cause == LAG, -np.inf, fitness)
+            i = int(np.argmax(eligible))
+            if eligible[i] > best_fitness:
                 best_weights, best_fitness = genomes[i].copy(), float(fitness[i])
                 best_distance, best_generation = float(result.distance[i]), g
             if checkpoint is not None and g + 1 < generations:
@@ -80,7 +88,8 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
                     "best_weights": best_weights, "best_so_far": np.float64(best_fitness),
                     "best_distance_m": np.float64(best_distance), "best_generation": np.int64(best_generation),
                     "optimizer_state": np.frombuffer(pickle.dumps(optimizer, protocol=5), dtype=np.uint8),
-                    "remembered_genomes": remembered_genomes, "remembered_results": remembered_results})
+                    "remembered_genomes": remembered_genomes, "remembered_results": remembered_results,
+                    "lag_thresholds": np.zeros(0) if lag_thresholds is None else np.asarray(lag_thresholds, float)})
             if log is not None:
                 counts = " ".join(f"{name}={ends[g, c]}" for c, name in enumerate(CAUSES))
                 log(f"generation {g + 1}/{generations} best {best[g]:.4f} m mean {mean[g]:.4f} m "

@@ -107,6 +107,12 @@ Early ends (checked after every step)
       the last ``rest_seconds`` (checked at each multiple of it; by default 0.15 in 3 s, a fifth
       of a walking pace): the body stands, sways or creeps, its distance is about what it will
       be, so the run ends there, scored as it stands (no penalty).
+    * ``lag``: at ``lag_checks`` times spread evenly over the run, the root had advanced less
+      than the previous generation's ``lag_quantile`` of the advance at that time (the
+      evolution passes these thresholds; the first generation and a replay have none). Scored
+      like a flip. The median stopping rule of hyperparameter search (Google Vizier): a run so
+      far behind most likely ranks in the lower part of its generation, so its last steps are
+      not simulated; the evolution's best is never such a run.
     * With a clock and ``rhythm_floor`` < 1, the fitness is also scaled by ``rhythm_floor + (1 -
       rhythm_floor) x rhythm`` (:func:`~doodlewalk.physics.simulation.rhythm_of`).
     A ``jitter`` run scores like a ``flip`` (fitness at the end times the fraction of time it

@@ -36,7 +36,7 @@ def evolution_settings(given: Mapping[str, Any] | None = None) -> dict[str, Any]
 BEFORE_ADDED: dict[str, dict[str, Any]] = {
     "physics": {"trunk_joint_range_rad": None, "motor_control": "speed", "angle_gain_per_s": 10.0},
     "evolution": {"touch_height_fraction": 0.0, "min_stature_fraction": 0.0, "rhythm_floor": 1.0,
-                  "touch_every": 4, "rest_seconds": 0.0},
+                  "touch_every": 4, "rest_seconds": 0.0, "lag_checks": 0},
 }
 
 

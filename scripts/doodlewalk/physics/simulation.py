@@ -18,9 +18,9 @@ from doodlewalk.physics.engine import (BODY_ANGLE, BODY_CENTER, BODY_OMEGA, BODY
                                        BODY_VELOCITY, POLYGON_RADIUS, SET_SPEED, STEP, VEC_X, VEC_Y)
 from doodlewalk.physics.settings import full_settings
 
-CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch", "crouch", "rest")
+CAUSES = ("completed", "flip", "jitter", "speed", "height", "touch", "crouch", "rest", "lag")
 """Names of how a run ended, indexed by the codes in :class:`Evaluation`.cause."""
-COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH, CROUCH, REST = range(len(CAUSES))
+COMPLETED, FLIP, JITTER, SPEED, HEIGHT, TOUCH, CROUCH, REST, LAG = range(len(CAUSES))
 
 
 @dataclass
@@ -30,7 +30,9 @@ class Evaluation:
     ``fitness`` (m, see :mod:`doodlewalk.physics`, Fitness), ``distance`` (signed centre-of-mass
     displacement, m), ``pose_factor`` (in (0, 1]), ``cause`` (index into :data:`CAUSES`),
     ``end_time`` (s at which the run ended; ``seconds`` if it completed), ``steps``
-    (physics steps simulated).
+    (physics steps simulated), and ``advance`` (N, C): with ``evolution.lag_checks`` = C > 0,
+    how far the root had moved (|x|, m) at each of the C lag checks, or where the run ended
+    before one (else (N, 0)).
     """
 
     fitness: np.ndarray
@@ -39,8 +41,9 @@ class Evaluation:
     cause: np.ndarray
     end_time: np.ndarray
     steps: np.ndarray
+    advance: np.ndarray
 
-    FIELDS = ("fitness", "distance", "pose_factor", "cause", "end_time", "steps")
+    FIELDS = ("fitness", "distance", "pose_factor", "cause", "end_time", "steps", "advance")
 
     @staticmethod
     def concatenate(parts: list["Evaluation"]) -> "Evaluation":
@@ -63,6 +66,7 @@ def simulate(
     command_log: list | None = None,
     take: Callable[[], int | None] | None = None,
     pool_size: int | None = None,
+    lag_thresholds: np.ndarray | None = None,
 ) -> tuple[Evaluation, dict[str, np.ndarray] | None]:
     """Simulate a batch of genomes (N, n_weights) on ``plan``, one Box2D world each, in lock-step.
 
@@ -83,6 +87,11 @@ def simulate(
     simulated (the others' rows have ``steps`` -1). An individual's result does not depend
     on when it started or what it shared a batch with (each has its own world and its own
     step count), so pooling changes no fitness.
+
+    Lag checks: with ``evolution.lag_checks`` = C > 0, the root's advance is taken at C times
+    evenly spread over the run (``advance``); with ``lag_thresholds`` (C,) m as well (the
+    evolution passes the previous generation's ``lag_quantile`` of each), a run whose advance
+    at a check is below that check's threshold ends there as a ``lag``.
 
     Per step, the whole batch's state is read from Box2D with one ``map`` per quantity
     (body angles, root positions), the networks run as one batched numpy product, the
@@ -137,6 +146,17 @@ def simulate(
     # last rest_seconds (checked at each multiple of rest_seconds): the distance is about final.
     rest_steps = int(round(float(evolution["rest_seconds"]) * float(physics["steps_per_second"])))
     rest_distance = float(evolution["rest_distance_fraction"]) * max(plan.body_length_m, plan.height_m)
+    # Lag checks: the root's advance at C steps spread evenly over the run; below a threshold
+    # (from the previous generation) the run ends, scored as far as it got.
+    n_checks = int(evolution["lag_checks"])
+    lag_steps = np.array([int(round(n_steps * (c + 1) / (n_checks + 1))) for c in range(n_checks)], dtype=int)
+    lag_limits = None
+    if lag_thresholds is not None and n_checks:
+        lag_limits = np.asarray(lag_thresholds, float)
+        if lag_limits.shape != (n_checks,):
+            raise ValueError(f"lag_thresholds has shape {lag_limits.shape}, expected ({n_checks},)")
+    root_x0 = float(plan.centres[root, 0])
+    advance = np.full((n, n_checks), np.nan)
     # Only these parts' positions are read for the posture rules (columns: touch parts, then the top).
     posture_parts = np.concatenate([touch_parts, [top_part] if min_stature > 0 else []]).astype(int)
     if take is None:
@@ -343,13 +363,25 @@ def simulate(
                     resting[rows] = ((age[rows] > 0) & (age[rows] < n_steps)
                                      & (np.abs(root_x[rows] - rest_x[rows]) < rest_distance))
                     rest_x[rows] = root_x[rows]
-            bad = fast | flipped | high | jittery | touched | crouched | resting
+            lagging = np.zeros(m, dtype=bool)
+            if n_checks:
+                for c in np.flatnonzero(lag_steps == k) if aligned else range(n_checks):
+                    rows = np.arange(m) if aligned else np.flatnonzero((age == lag_steps[c]) & scored)
+                    if not len(rows):
+                        continue
+                    moved = np.abs(root_x[rows] - root_x0)
+                    if not all_scored:
+                        rows, moved = rows[scored[rows]], moved[scored[rows]]
+                    advance[ids[rows], c] = moved
+                    if lag_limits is not None:
+                        lagging[rows] |= moved < lag_limits[c]
+            bad = fast | flipped | high | jittery | touched | crouched | resting | lagging
             if not all_scored:
                 bad &= scored
             done = age >= n_steps
             if bad.any():
-                rule = np.select([fast, high, jittery, flipped, touched, crouched],
-                                 [SPEED, HEIGHT, JITTER, FLIP, TOUCH, CROUCH], REST)
+                rule = np.select([fast, high, jittery, flipped, touched, crouched, resting],
+                                 [SPEED, HEIGHT, JITTER, FLIP, TOUCH, CROUCH, REST], LAG)
                 rows = np.flatnonzero(bad)
                 who = ids[rows]
                 cause[who] = rule[rows]
@@ -357,6 +389,10 @@ def simulate(
                 end_com[who] = _centres_of_mass(builts, who, masses)
                 deviation_total[who] = deviation[rows]
                 rhythm_total[who] = rhythm[rows]
+                if n_checks:
+                    # checks still to come take the advance where the run ended
+                    later = np.isnan(advance[who])
+                    advance[who] = np.where(later, np.abs(root_x[rows] - root_x0)[:, None], advance[who])
                 scored[rows] = False
                 all_scored = False
             if done.any():
@@ -475,11 +511,12 @@ def simulate(
     fitness = np.abs(distance) * pose_factor
     if use_rhythm:
         fitness *= rhythm_floor + (1.0 - rhythm_floor) * rhythm_of(rhythm_total, n_f)
-    partial = (cause == FLIP) | (cause == JITTER) | (cause == TOUCH) | (cause == CROUCH)
+    partial = (cause == FLIP) | (cause == JITTER) | (cause == TOUCH) | (cause == CROUCH) | (cause == LAG)
     fitness[partial] *= end_step[partial] / max(n_steps, 1)
     failed = (cause == SPEED) | (cause == HEIGHT)
     fitness[failed] = float(evolution["failure_score"])
-    evaluation = Evaluation(fitness, distance, pose_factor, cause, end_step * dt, end_step.copy())
+    evaluation = Evaluation(fitness, distance, pose_factor, cause, end_step * dt, end_step.copy(),
+                            np.nan_to_num(advance, nan=0.0))
     return evaluation, recording
 
 

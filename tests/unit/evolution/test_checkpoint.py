@@ -149,3 +149,20 @@ def test_the_key_hashes_the_modules_the_result_depends_on_found_from_the_modules
     other = subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": str(REPO / "scripts")},
                            capture_output=True, text=True, check=True)
     assert other.stdout.strip() == checkpoint_module.code_digest()
+
+
+def test_an_evolution_with_lag_checks_resumes_to_the_same_bytes(tmp_path, skeleton_file):
+    # The lag thresholds (from the generation before) and the remembered runs' advances are
+    # part of the state: a resumed evolution cuts the same runs short.
+    settings = {"evolution": {**SETTINGS["evolution"], "lag_checks": 2, "rest_seconds": 0.0}}
+    reference = tmp_path / "reference.npz"
+    genome = evolve_file(skeleton_file, reference, settings, 3, 1, resume=False)
+    causes = list(genome["early_end_causes"])
+    assert genome["early_ends"][1:, causes.index("lag")].sum() > 0, "some runs lag behind"
+    assert genome["early_ends"][0, causes.index("lag")] == 0, "the first generation has no thresholds"
+    resumed = tmp_path / "seed3" / "genome.npz"
+    with pytest.raises(Killed):
+        evolve(skeleton_json.read(skeleton_file), settings, 3, log=killing_log(2, []),
+               checkpoint=checkpoint_path(resumed))
+    evolve_file(skeleton_file, resumed, settings, 3, 2, tmp_path / "resume.log")
+    assert resumed.read_bytes() == reference.read_bytes()

@@ -150,3 +150,17 @@ def test_an_evolution_counts_only_the_steps_it_simulated(tmp_path, skeleton_file
     full = 6 * 30
     assert genome["creature_steps"][0] == full
     assert (genome["creature_steps"][1:] <= full - 30).all()
+
+
+def test_the_best_of_an_evolution_with_lag_checks_is_a_run_that_was_not_cut_short(tmp_path, skeleton_file):
+    from doodlewalk.physics.replay import replay
+
+    settings = {"evolution": {"population": 8, "generations": 4, "seconds": 1.0, "lag_checks": 2,
+                              "lag_quantile": 0.9, "rest_seconds": 0.0}}
+    genome = evolve_file(skeleton_file, tmp_path / "genome.npz", settings, seed=2, processes=1)
+    causes = list(genome["early_end_causes"])
+    assert genome["early_ends"][:, causes.index("lag")].sum() > 0
+    # Its replay (no thresholds) is the run that was scored.
+    again = replay(skeleton_json.read(skeleton_file), genome["weights"], genome["settings"])
+    assert again["cause"] != "lag"
+    assert again["fitness"] == pytest.approx(float(genome["best_fitness"][genome["best_generation"]]))

@@ -524,3 +524,50 @@ def test_a_balanced_drawing_holding_its_drawn_pose_stands(name, tmp_path):
     bend = np.abs(angles[:, plan.joint_child] - angles[:, plan.joint_parent] - drawn)
     assert bend[1:].mean(axis=1).max() < 0.03  # radians, at 1, 2, 3 and 4 s
     assert abs(angles[-1, plan.root] - plan.angles[plan.root]) < 0.2
+
+
+def test_lag_checks_record_the_advance_and_change_nothing_without_thresholds():
+    plan = plan_creature(skeleton("quadruped"))
+    batch = genomes(plan, 8, seed=5, scale=1.0)
+    off = evaluate(plan, batch, {"evolution": {"lag_checks": 0}}, 3.0)
+    checked = evaluate(plan, batch, {"evolution": {"lag_checks": 2}}, 3.0)
+    for field in Evaluation.FIELDS[:-1]:
+        assert np.array_equal(getattr(checked, field), getattr(off, field)), field
+    assert off.advance.shape == (8, 0) and checked.advance.shape == (8, 2)
+    assert (checked.advance >= 0).all()
+    # A run that lives past both checks (at 1 s and 2 s of 3 s) records two advances; one that
+    # ended earlier takes, at the checks it did not reach, the advance where it ended.
+    lived = checked.steps > 120
+    assert lived.any()
+    assert (checked.advance[~lived, 1] == checked.advance[~lived, 0])[checked.steps[~lived] <= 60].all()
+
+
+def test_a_run_behind_the_lag_threshold_ends_as_a_lag_scored_for_the_share_it_lived():
+    plan = plan_creature(skeleton("quadruped"))
+    settings = {"evolution": {"lag_checks": 2, "rest_seconds": 0.0}}
+    batch = genomes(plan, 8, seed=5, scale=1.0)
+    free, _ = simulate(plan, batch, settings, 3.0)
+    threshold = np.array([float(np.median(free.advance[:, 0])), 1e9])
+    cut, _ = simulate(plan, batch, settings, 3.0, lag_thresholds=threshold)
+    causes = [CAUSES[c] for c in cut.cause]
+    for i, cause in enumerate(causes):
+        if free.steps[i] < 60 or (free.steps[i] == 60 and CAUSES[free.cause[i]] != "completed"):
+            assert cut.cause[i] == free.cause[i] and cut.fitness[i] == free.fitness[i]  # ended before
+        elif free.advance[i, 0] < threshold[0]:
+            assert cause == "lag" and cut.steps[i] == 60  # behind at the first check (1 s)
+            assert cut.fitness[i] == pytest.approx(
+                abs(cut.distance[i]) * cut.pose_factor[i] * 60 / 180)
+        elif free.steps[i] >= 120:
+            assert cause == "lag" and cut.steps[i] == 120  # nobody passes a threshold of 1e9 m
+    assert "lag" in causes
+    # Zero thresholds end nothing.
+    none, _ = simulate(plan, batch, settings, 3.0, lag_thresholds=np.zeros(2))
+    assert np.array_equal(none.fitness, free.fitness) and np.array_equal(none.steps, free.steps)
+    # Pooled, in another order, a few at a time: the same runs.
+    order = iter([7, 2, 5, 0, 1, 3, 4, 6])
+    pooled, _ = simulate(plan, batch, settings, 3.0, take=lambda: next(order, None), pool_size=3,
+                         lag_thresholds=threshold)
+    for field in Evaluation.FIELDS:
+        assert np.array_equal(getattr(pooled, field), getattr(cut, field)), field
+    with pytest.raises(ValueError, match="lag_thresholds"):
+        simulate(plan, batch, settings, 3.0, lag_thresholds=np.zeros(3))
