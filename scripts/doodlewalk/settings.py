@@ -270,7 +270,7 @@ class EvolutionSettings:
     rhythm_floor: float = 1.0
     rest_seconds: float = 3.0
     rest_distance_fraction: float = 0.15
-    lag_checks: int = 2
+    lag_checks: int = 0
     lag_quantile: float = 0.5
     touch_every: int = 4
     check_every: int = 15

@@ -591,7 +591,7 @@ properties:
           still counts in the tournaments; it is never the evolution's best (the best is always
           a run that was not cut short for lagging, so its replay is the run scored). The first
           generation has no thresholds. Not in the paper; 0 turns it off.
-        default: 2
+        default: 0
       lag_quantile:
         type: number
         minimum: 0
