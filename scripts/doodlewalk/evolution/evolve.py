@@ -19,17 +19,20 @@ from doodlewalk.formats.files import remove_partial
 from doodlewalk.physics.body import plan_creature
 from doodlewalk.physics.controller import network_layout
 from doodlewalk.physics.settings import full_settings, settings_json
-from doodlewalk.physics.simulation import CAUSES, LAG
+from doodlewalk.physics.simulation import CAUSES, LAG, Evaluation
 
 
 def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed: int, processes: int = 1,
            log: Callable[[str], None] | None = None, pool_fraction: float | None = None,
-           checkpoint: str | Path | None = None) -> dict[str, Any]:
+           checkpoint: str | Path | None = None,
+           on_generation: Callable[[int, np.ndarray, Evaluation], None] | None = None) -> dict[str, Any]:
     """Evolve a controller for ``skeleton``; return the genome file's content (see :mod:`doodlewalk.evolution`).
 
     The same skeleton, settings and seed give the same result, whatever ``processes``. With
     ``checkpoint`` (a path), the state is saved there after every generation and a valid saved
-    state is resumed from; the result is the same as without.
+    state is resumed from; the result is the same as without. ``on_generation`` (for
+    benchmarks) is called after each generation with its number, its genomes and their
+    :class:`~doodlewalk.physics.simulation.Evaluation` (repeats have 0 steps).
     """
     started = time.perf_counter()
     settings = full_settings(settings)
@@ -66,6 +69,8 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
             repeats_before = evaluate_population.repeats
             result = evaluate_population(genomes, lag_thresholds)
             optimizer.tell(genomes, result.fitness)
+            if on_generation is not None:
+                on_generation(g, genomes, result)
             fitness = result.fitness
             best[g], mean[g], median[g] = fitness.max(), fitness.mean(), np.median(fitness)
             ends[g] = np.bincount(result.cause, minlength=len(CAUSES))

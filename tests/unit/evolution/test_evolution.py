@@ -164,3 +164,17 @@ def test_the_best_of_an_evolution_with_lag_checks_is_a_run_that_was_not_cut_shor
     again = replay(skeleton_json.read(skeleton_file), genome["weights"], genome["settings"])
     assert again["cause"] != "lag"
     assert again["fitness"] == pytest.approx(float(genome["best_fitness"][genome["best_generation"]]))
+
+
+def test_on_generation_sees_every_generation_as_the_evolution_scored_it(skeleton_file):
+    from doodlewalk.evolution.evolve import evolve
+
+    seen = []
+    settings = {"evolution": {"population": 6, "generations": 3, "seconds": 0.5}}
+    genome = evolve(skeleton_json.read(skeleton_file), settings, 1,
+                    on_generation=lambda g, genomes, result: seen.append((g, genomes.copy(), result)))
+    assert [g for g, _, _ in seen] == [0, 1, 2]
+    for g, genomes, result in seen:
+        assert genomes.shape[0] == 6 and len(result.fitness) == 6
+        assert result.steps.sum() == genome["creature_steps"][g]
+        assert result.fitness.max() == genome["best_fitness"][g]
