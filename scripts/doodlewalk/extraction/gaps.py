@@ -3,7 +3,7 @@
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.morphology import disk, fill_holes
+from doodlewalk.extraction.morphology import disk, fill_holes, thin
 
 
 def close_strokes(ink: np.ndarray, radius: int) -> np.ndarray:
@@ -22,7 +22,7 @@ def stroke_ends(ink: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     An end point is found by the hit-and-miss idea in its counting form: a
     skeleton pixel with exactly one skeleton neighbour.
     """
-    skeleton = cv2.ximgproc.thinning(ink.astype(np.uint8) * 255) > 0
+    skeleton = thin(ink)
     neighbours = cv2.filter2D(skeleton.astype(np.uint8), -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT)
     ends = np.argwhere(skeleton & (neighbours == 2))
     return skeleton, ends

@@ -8,7 +8,7 @@ are the photo's surroundings (a table, the paper's edge) are told apart from the
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.morphology import disk
+from doodlewalk.extraction.morphology import disk, thin
 
 
 def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
@@ -124,7 +124,7 @@ def stroke_radius(ink: np.ndarray) -> float:
     outline drawn all around a big filled patch still sets the typical stroke."""
     if not ink.any():
         return 1.0
-    middles = cv2.ximgproc.thinning(ink.astype(np.uint8) * 255) > 0
+    middles = thin(ink)
     padded = np.pad(ink.astype(np.uint8), 1)
     distance = cv2.distanceTransform(padded, cv2.DIST_L2, 3)[1:-1, 1:-1]
     return max(1.0, float(np.median(distance[middles]))) if middles.any() else 1.0

@@ -15,3 +15,23 @@ def fill_holes(solid: np.ndarray) -> np.ndarray:
     padded = cv2.copyMakeBorder((~solid).astype(np.uint8), 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=1)
     _, labels = cv2.connectedComponents(padded, connectivity=4)
     return (labels != labels[0, 0])[1:-1, 1:-1]
+
+
+def thin(mask: np.ndarray) -> np.ndarray:
+    """One-pixel-wide middle lines of a boolean mask (OpenCV's Zhang-Suen thinning), as a boolean mask.
+
+    The same pixels as ``cv2.ximgproc.thinning`` on the whole mask, computed piece by piece: the
+    thinning looks at a pixel's 3x3 neighbourhood only and never changes the background, and
+    two 8-connected pieces never share a neighbourhood, so each piece thins alone in its own
+    bounding box (one pixel larger on each side). The thinning repeats until nothing changes,
+    and each pass scans its whole image; most of a page is paper, so boxes scan less.
+    """
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    rows, cols = mask.shape
+    lines = np.zeros((rows, cols), dtype=bool)
+    for label in range(1, count):
+        x, y, width, height = stats[label, :4]
+        box = (slice(max(y - 1, 0), min(y + height + 1, rows)), slice(max(x - 1, 0), min(x + width + 1, cols)))
+        piece = (labels[box] == label).astype(np.uint8) * 255
+        lines[box] |= cv2.ximgproc.thinning(piece) > 0
+    return lines
