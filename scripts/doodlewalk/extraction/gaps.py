@@ -113,7 +113,7 @@ def enclosed_insides(ink: np.ndarray, gap_px: int) -> np.ndarray:
         return np.zeros_like(ink, dtype=bool)
     radius = cv2.distanceTransform(insides.astype(np.uint8), cv2.DIST_L2, 3)
     widest = np.zeros(count, np.float32)
-    np.maximum.at(widest, labels.ravel(), radius.ravel())
+    np.maximum.at(widest, labels[insides], radius[insides])  # the insides only: most pixels are not
     keep = widest >= gap_px
     keep[0] = False
     kept = keep[labels].astype(np.uint8)
