@@ -84,8 +84,8 @@ def main(argv: list[str]) -> int:
     print(f"piece by piece:      {pieces:.3f} s ({1000 * pieces / len(found):.1f} ms per photo), "
           f"ratio {pieces / whole:.2f}")
     print(f"extraction with piece-by-piece thinning: {extraction_seconds:.2f} s "
-          f"({1000 * extraction_seconds / len(found):.0f} ms per photo); thinning the whole masks instead "
-          f"would add {1000 * (whole - pieces) / len(found):.0f} ms per photo")
+          f"({1000 * extraction_seconds / len(found):.0f} ms per photo), thinning {100 * pieces / extraction_seconds:.0f} % "
+          f"of it; thinning the whole masks instead would add {1000 * (whole - pieces) / len(found):.0f} ms per photo")
     return 0
 
 
