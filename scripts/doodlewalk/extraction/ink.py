@@ -22,6 +22,20 @@ def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
     return image.astype(np.float32) / 255.0
 
 
+def channel_max(rgb: np.ndarray) -> np.ndarray:
+    """The largest of each pixel's channels: ``rgb.max(axis=2)``, the same values, by elementwise
+    maxima of the channel planes (numpy's reduction over a last axis of 3 is ten times slower)."""
+    return np.maximum(np.maximum(rgb[:, :, 0], rgb[:, :, 1]), rgb[:, :, 2]) if rgb.shape[2] == 3 else rgb.max(axis=2)
+
+
+def channel_min(planes: list[np.ndarray]) -> np.ndarray:
+    """The elementwise minimum of one or more planes of the same shape (a new array)."""
+    out = np.array(planes[0], copy=True)
+    for plane in planes[1:]:
+        np.minimum(out, plane, out=out)
+    return out
+
+
 def paper_tint(rgb: np.ndarray) -> np.ndarray:
     """The paper's colour balance: the median over the page of each channel over the pixel's mean (3 values)."""
     sample = rgb[::4, ::4].reshape(-1, 3)
@@ -37,9 +51,7 @@ def whiteness(rgb: np.ndarray, tint: np.ndarray) -> np.ndarray:
     every pixel would be as dark as ink in the channels the paper lacks."""
     tint = np.asarray(tint, dtype=np.float32)
     present = tint >= 0.1 * float(tint.max()) if float(tint.max()) > 0 else np.ones(3, dtype=bool)
-    if present.all():
-        return np.min(rgb / tint, axis=2)
-    return np.min(rgb[:, :, present] / tint[present], axis=2)
+    return channel_min([rgb[:, :, c] / tint[c] for c in np.flatnonzero(present)])
 
 
 def paper_level(white: np.ndarray, window_px: int) -> np.ndarray:

@@ -9,6 +9,7 @@ from doodlewalk.extraction.ink import (
     background_gaussian,
     border_bands,
     border_objects,
+    channel_max,
     hysteresis,
     ink_strength_and_paper,
     off_paper,
@@ -98,7 +99,7 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         silhouette = silhouette_from_alpha(alpha, (rows, cols))
         stats["source"] = "alpha"
     else:
-        brightness = round(255 * float(np.median(work.max(axis=2))))
+        brightness = round(255 * float(np.median(channel_max(work))))
         if brightness < settings.min_paper_brightness:
             raise RefusedDrawing(
                 f"no paper found: the photo is dark all over (median brightness {brightness} of 255); "
