@@ -223,9 +223,9 @@ evolution:
   # Not in the paper: at lag_checks times spread evenly over the run (2: at 5 s
   # and 10 s), a run whose root has advanced less than the previous generation's
   # lag_quantile of the advance at that time ends as a lag, scored as far as it
-  # got (0: off). On 3 drawings at the paper's setting, 2 simulated 29 % fewer
-  # creature-steps with as many walking; off until a full run confirms it
-  # (study/MEASUREMENTS.md, Lag checks).
+  # got (0: off). A full run with 2 checks at the 0.75 quantile simulated 42 %
+  # fewer creature-steps, but one walker fewer in each class (26/31 limbed walk
+  # against 27/31), so it is off (study/MEASUREMENTS.md, Lag checks).
   lag_checks: 0
   lag_quantile: 0.5
   touch_every: 4
