@@ -35,9 +35,9 @@ def best_of(function, repeats: int = 7) -> float:
 
 
 def main(argv: list[str]) -> int:
-    paths = [Path(p) for p in argv] or sorted(
-        [*(REPO / "study" / "drawings").glob("*.[jp][pn]g"), *(REPO / "study" / "hard_cases" / "drawings").glob("*.[jp][pn]g"),
-         *(REPO.parent / "shared" / "drawings" / "photos").glob("*.png")])
+    folders = [REPO / "study" / "drawings", REPO / "study" / "hard_cases" / "drawings",
+               REPO.parent / "shared" / "drawings" / "photos"]
+    paths = [Path(p) for p in argv] or sorted(p for folder in folders for p in folder.glob("*.[jp][pn]g"))
     settings = ExtractionSettings()
     totals = np.zeros(2)
     for path in paths:
@@ -51,7 +51,8 @@ def main(argv: list[str]) -> int:
         before = best_of(lambda: (work.max(axis=2), np.min(work[:, :, present] / tint[present], axis=2)))
         after = best_of(lambda: (channel_max(work), whiteness(work, tint)))
         totals += before, after
-        print(f"{path.name:45s} {work.shape[1]}x{work.shape[0]}  numpy {1e3 * before:6.1f} ms  planes {1e3 * after:6.1f} ms")
+        print(f"{path.name:45s} {work.shape[1]}x{work.shape[0]}  "
+              f"numpy {1e3 * before:6.1f} ms  planes {1e3 * after:6.1f} ms")
     print(f"{len(paths)} photos, the same values; numpy {totals[0]:.3f} s, planes {totals[1]:.3f} s "
           f"(ratio {totals[1] / totals[0]:.2f}), {1e3 * (totals[0] - totals[1]) / len(paths):.1f} ms saved per photo")
     return 0
