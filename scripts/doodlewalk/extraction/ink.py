@@ -5,6 +5,8 @@ strength is modelled as a robust Gaussian, and ink is kept with hysteresis; ink 
 are the photo's surroundings (a table, the paper's edge) are told apart from the drawing.
 """
 
+import functools
+
 import cv2
 import numpy as np
 
@@ -28,14 +30,6 @@ def channel_max(rgb: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(rgb[:, :, 0], rgb[:, :, 1]), rgb[:, :, 2]) if rgb.shape[2] == 3 else rgb.max(axis=2)
 
 
-def channel_min(planes: list[np.ndarray]) -> np.ndarray:
-    """The elementwise minimum of one or more planes of the same shape (a new array)."""
-    out = np.array(planes[0], copy=True)
-    for plane in planes[1:]:
-        np.minimum(out, plane, out=out)
-    return out
-
-
 def paper_tint(rgb: np.ndarray) -> np.ndarray:
     """The paper's colour balance: the median over the page of each channel over the pixel's mean (3 values)."""
     sample = rgb[::4, ::4].reshape(-1, 3)
@@ -51,7 +45,7 @@ def whiteness(rgb: np.ndarray, tint: np.ndarray) -> np.ndarray:
     every pixel would be as dark as ink in the channels the paper lacks."""
     tint = np.asarray(tint, dtype=np.float32)
     present = tint >= 0.1 * float(tint.max()) if float(tint.max()) > 0 else np.ones(3, dtype=bool)
-    return channel_min([rgb[:, :, c] / tint[c] for c in np.flatnonzero(present)])
+    return functools.reduce(np.minimum, (rgb[:, :, c] / tint[c] for c in np.flatnonzero(present)))
 
 
 def paper_level(white: np.ndarray, window_px: int) -> np.ndarray:

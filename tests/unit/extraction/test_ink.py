@@ -3,7 +3,7 @@
 import numpy as np
 from hypothesis import given, settings as hsettings, strategies as st
 
-from doodlewalk.extraction.ink import channel_max, channel_min, whiteness
+from doodlewalk.extraction.ink import channel_max, whiteness
 
 tints = st.tuples(*[st.floats(0.0, 2.0, width=32)] * 3).filter(lambda t: max(t) > 0)
 
@@ -24,8 +24,3 @@ def test_whiteness_is_the_minimum_over_the_papers_channels_of_colour_over_tint(t
     expected = np.min(image[:, :, present] / tint[present], axis=2)
     assert np.array_equal(whiteness(image, tint), expected)
 
-
-def test_channel_min_does_not_write_into_its_first_plane():
-    a, b = np.array([[3.0, 1.0]]), np.array([[2.0, 5.0]])
-    assert np.array_equal(channel_min([a, b]), [[2.0, 1.0]])
-    assert np.array_equal(a, [[3.0, 1.0]])
