@@ -228,6 +228,8 @@ evolution:
   # against 27/31), so it is off (study/MEASUREMENTS.md, Lag checks).
   lag_checks: 0
   lag_quantile: 0.5
+  # No run is cut for lagging in this many first generations.
+  lag_warmup_generations: 0
   touch_every: 4
   check_every: 15
   failure_score: 0.0

@@ -272,6 +272,7 @@ class EvolutionSettings:
     rest_distance_fraction: float = 0.15
     lag_checks: int = 0
     lag_quantile: float = 0.5
+    lag_warmup_generations: int = 0
     touch_every: int = 4
     check_every: int = 15
     failure_score: float = 0.0

@@ -600,6 +600,14 @@ properties:
           The lag checks' threshold: this quantile of the previous generation's advance at each
           check (0.5: its median).
         default: 0.5
+      lag_warmup_generations:
+        type: integer
+        minimum: 0
+        description: >
+          The lag checks start after this many generations: before that no run is cut for
+          lagging (the advance is still measured, for the thresholds), so a lineage that starts
+          slow has time to learn before it must keep up.
+        default: 0
       touch_every:
         type: integer
         minimum: 1

@@ -67,7 +67,8 @@ def evolve(skeleton: Mapping[str, Any], settings: Mapping[str, Any] | None, seed
         for g in range(first, generations):
             genomes = optimizer.ask()
             repeats_before = evaluate_population.repeats
-            result = evaluate_population(genomes, lag_thresholds)
+            checked = g >= int(evolution["lag_warmup_generations"])
+            result = evaluate_population(genomes, lag_thresholds if checked else None)
             optimizer.tell(genomes, result.fitness)
             if on_generation is not None:
                 on_generation(g, genomes, result)

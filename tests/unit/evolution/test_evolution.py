@@ -166,6 +166,15 @@ def test_the_best_of_an_evolution_with_lag_checks_is_a_run_that_was_not_cut_shor
     assert again["fitness"] == pytest.approx(float(genome["best_fitness"][genome["best_generation"]]))
 
 
+def test_no_run_is_cut_for_lagging_before_the_warm_up_ends(tmp_path, skeleton_file):
+    settings = {"evolution": {"population": 8, "generations": 4, "seconds": 1.0, "lag_checks": 2,
+                              "lag_quantile": 0.9, "rest_seconds": 0.0, "lag_warmup_generations": 2}}
+    genome = evolve_file(skeleton_file, tmp_path / "genome.npz", settings, seed=2, processes=1)
+    lags = genome["early_ends"][:, list(genome["early_end_causes"]).index("lag")]
+    assert lags[:2].sum() == 0
+    assert lags[2:].sum() > 0
+
+
 def test_on_generation_sees_every_generation_as_the_evolution_scored_it(skeleton_file):
     from doodlewalk.evolution.evolve import evolve
 
