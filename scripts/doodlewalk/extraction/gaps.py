@@ -96,6 +96,20 @@ def bridge_facing_ends(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np
     return bridged.astype(bool)
 
 
+def inner_strokes(ink: np.ndarray, filled: np.ndarray, gap_px: int) -> np.ndarray | None:
+    """The ink pieces lying wholly inside an enclosure, more than ``gap_px`` from what the
+    fattened ink (``filled``: grown by ``gap_px``, holes filled) leaves outside; None when
+    there are none."""
+    count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+    if count <= 2:
+        return None
+    depth = cv2.distanceTransform(filled.astype(np.uint8), cv2.DIST_L2, 3)
+    inner = np.ones(count, bool)
+    inner[np.unique(pieces[(depth <= gap_px + 1) & (pieces > 0)])] = False
+    inner[0] = False
+    return inner[pieces] if inner.any() else None
+
+
 def enclosed_insides(ink: np.ndarray, gap_px: int) -> np.ndarray:
     """The insides that strokes enclose when every gap up to ``2 * gap_px`` is closed.
 
@@ -104,10 +118,18 @@ def enclosed_insides(ink: np.ndarray, gap_px: int) -> np.ndarray:
     One is kept only when it is still at least ``gap_px`` wide (its inscribed
     radius): a gap may be at most about as wide as the inside's radius, so the
     narrow space between two legs whose feet nearly touch is not taken for a
-    body. Kept insides grow back by ``gap_px`` to the strokes.
+    body. Strokes drawn wholly within an enclosure (a face's eyes and mouth) are
+    left out of that judgement: fattened, they would fill a head whose outline
+    has a gap as wide as the space between the eyes and the outline. Kept
+    insides grow back by ``gap_px`` to the strokes.
     """
     fat = cv2.dilate(ink.astype(np.uint8), disk(gap_px)).astype(bool)
-    insides = fill_holes(fat) & ~fat
+    filled = fill_holes(fat)
+    inner = inner_strokes(ink, filled, gap_px)
+    if inner is not None:
+        fat = cv2.dilate((ink & ~inner).astype(np.uint8), disk(gap_px)).astype(bool)
+        filled = fill_holes(fat)
+    insides = filled & ~fat
     count, labels = cv2.connectedComponents(insides.astype(np.uint8), connectivity=4)
     if count <= 1:
         return np.zeros_like(ink, dtype=bool)

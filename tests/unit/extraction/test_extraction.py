@@ -199,6 +199,26 @@ def test_a_circle_left_open_with_a_face_inside_is_filled(tmp_path):
     assert mask[300, 400] and mask[200, 400], "the inside of the open circle belongs to the character"
 
 
+def test_a_head_whose_eyes_sit_near_its_broken_outline_is_filled(tmp_path):
+    """Regression (27_stick_figure_pencil): fattened to close the outline's gap, the eyes and
+    mouth merged with the outline and left no wide inside, so the head was dropped."""
+    page = paper(seed=11)
+    canvas = np.zeros(page.shape[:2], np.uint8)
+    for start in range(0, 360, 90):  # the head: four dashes with 20 px gaps, each too short to bridge
+        cv2.ellipse(canvas, (400, 150), (45, 45), 0, start, start + 64, 1, 4)
+    for x in (382, 418):  # eyes and a mouth, 12 px from the outline
+        cv2.circle(canvas, (x, 135), 8, 1, -1)
+    cv2.ellipse(canvas, (400, 162), (20, 12), 0, 20, 160, 1, 4)
+    cv2.line(canvas, (400, 193), (400, 420), 1, 5)  # body, arms and legs: a stick figure
+    cv2.line(canvas, (300, 280), (500, 280), 1, 5)
+    cv2.line(canvas, (400, 420), (340, 560), 1, 5)
+    cv2.line(canvas, (400, 420), (460, 560), 1, 5)
+    page[canvas > 0] = (70, 70, 80)
+    mask = extract(save_jpeg(tmp_path, "head.jpg", page), SETTINGS)["mask"]
+    assert mask[150, 400] and mask[150, 365], "the head's inside belongs to the character"
+    assert not mask[350, 340], "the space beside the body stays outside"
+
+
 def test_sprite_of_a_phone_photo_is_capped_and_lines_up_with_the_mask(shared_drawings):
     """The sprite is a texture of at most sprite_max_px; scaled back it covers the mask exactly."""
     result = extract(shared_drawings / "photos" / "garlic_photo_rotated.png", SETTINGS)
