@@ -7,7 +7,7 @@ blob without limbs gets its principal axis as a bone.
 
 import numpy as np
 
-from doodlewalk.skeleton.inside import Ridge, inside_fraction
+from doodlewalk.skeleton.inside import Ridge, inside_fraction, inside_path
 from doodlewalk.skeleton.silhouette import Frame
 
 
@@ -145,37 +145,38 @@ def principal_axis(work: np.ndarray, frame: Frame, margin: float) -> tuple[np.nd
 
 def repair_outside(mask, pts, bones, min_inside, rounds: int = 64):
     """Split bones whose straight segment leaves the silhouette at the pixel-path point
-    that keeps both halves most inside (full-res px), while that improves them."""
+    that keeps both halves most inside (full-res px), while that improves them.
+
+    A bone that no split improves gets, once, the path that runs inside the full-resolution
+    silhouette between its joints (:func:`inside_path`) as its pixel path, and is split along
+    that: its first path came from the working-size skeleton, where a stroke a few
+    full-resolution pixels wide is blurred into its surroundings."""
     pts = [np.asarray(p, float) for p in pts]
     bones = list(bones)
+    retraced = set()
+
+    def retraceable(i):
+        return bones[i][:2] not in retraced
+
     for _ in range(rounds):
         bad = [(inside_fraction(mask, pts[a], pts[b]), i) for i, (a, b, _) in enumerate(bones)]
-        bad = [(f, i) for f, i in bad if f < min_inside and len(bones[i][2]) >= 3]
+        bad = [(f, i) for f, i in bad if f < min_inside and (len(bones[i][2]) >= 3 or retraceable(i))]
         if not bad:
             break
         changed = False
         for f, i in sorted(bad):
             a, b, path = bones[i]
-            # candidates: points of the pixel path, and the silhouette's ridge near the middle
-            mid = 0.5 * (pts[a] + pts[b])
-            ridge_mid = Ridge(mask, max(2, int(0.5 * np.hypot(*(pts[b] - pts[a]))))).recentre(mid[None], force=True)[0]
-            path = np.vstack([path[:1], path[1:-1], path[-1:]]) if len(path) >= 2 else np.array([pts[a], pts[b]])
-            cand = [path[m] for m in np.unique(np.linspace(1, len(path) - 2, min(max(len(path) - 2, 0), 24)).round().astype(int))
-                    if 0 < m < len(path) - 1] + [ridge_mid]
-            # and a few silhouette pixels around the middle (a corner cut by a short bone)
-            half = 0.5 * float(np.hypot(*(pts[b] - pts[a])))
-            for ox in np.linspace(-half, half, 7):
-                for oy in np.linspace(-half, half, 7):
-                    q = np.floor(mid + (ox, oy)) + 0.5
-                    if inside_fraction(mask, q, q) >= 1.0:
-                        cand.append(q)
-            best = None
-            for q in cand:
-                score = min(inside_fraction(mask, pts[a], q), inside_fraction(mask, q, pts[b]))
-                if best is None or score > best[0]:
-                    best = (score, q)
+            best = _best_split(mask, pts[a], pts[b], path) if len(path) >= 3 else None
             if best is None or best[0] <= f:
-                continue
+                if not retraceable(i):
+                    continue
+                retraced.add((a, b))
+                inside = inside_path(mask, pts[a], pts[b], 0.5 * float(np.hypot(*(pts[b] - pts[a]))) + 2)
+                if inside is None or len(inside) < 3:
+                    continue
+                bones[i] = (a, b, inside)
+                changed = True
+                break
             q = best[1]
             dd = np.hypot(*(path - q).T)
             m = int(np.argmin(dd))
@@ -191,6 +192,29 @@ def repair_outside(mask, pts, bones, min_inside, rounds: int = 64):
         if not changed:
             break
     return np.array(pts), bones
+
+
+def _best_split(mask, p, q, path):
+    """(score, point): the split point of bone p-q that keeps both halves most inside, among its
+    pixel path's points, the silhouette's ridge near its middle and silhouette pixels around it;
+    the score is the smaller inside fraction of the two halves."""
+    mid = 0.5 * (p + q)
+    ridge_mid = Ridge(mask, max(2, int(0.5 * np.hypot(*(q - p))))).recentre(mid[None], force=True)[0]
+    cand = [path[m] for m in np.unique(np.linspace(1, len(path) - 2, min(max(len(path) - 2, 0), 24)).round().astype(int))
+            if 0 < m < len(path) - 1] + [ridge_mid]
+    # and a few silhouette pixels around the middle (a corner cut by a short bone)
+    half = 0.5 * float(np.hypot(*(q - p)))
+    for ox in np.linspace(-half, half, 7):
+        for oy in np.linspace(-half, half, 7):
+            c = np.floor(mid + (ox, oy)) + 0.5
+            if inside_fraction(mask, c, c) >= 1.0:
+                cand.append(c)
+    best = None
+    for c in cand:
+        score = min(inside_fraction(mask, p, c), inside_fraction(mask, c, q))
+        if best is None or score > best[0]:
+            best = (score, c)
+    return best
 
 
 def merge_short_bones(mask, pts, bones, min_len, min_inside):
@@ -259,6 +283,39 @@ def merge_short_bones(mask, pts, bones, min_len, min_inside):
             else:
                 pts[a] = saved[0]
                 continue
+    return pts, bones
+
+
+def merge_to_cap(mask, pts, bones, max_bones, max_len, min_inside):
+    """Merge pairs of bones along a chain (dropping their joint of degree 2) until there are at
+    most ``max_bones``: each time the pair whose merged straight bone stays inside for
+    ``min_inside``, within ``max_len`` first, then the straightest (its joint nearest the
+    merged chord). Stops, over the cap, when no pair can merge."""
+    pts = np.asarray(pts, float)
+    bones = [tuple(b) for b in bones]
+    while len(bones) > max_bones:
+        inc: dict[int, list[int]] = {}
+        for k, (x, y, _) in enumerate(bones):
+            inc.setdefault(x, []).append(k)
+            inc.setdefault(y, []).append(k)
+        best = None
+        for j, (k1, k2) in ((j, ks) for j, ks in inc.items() if len(ks) == 2):
+            far1 = bones[k1][0] if bones[k1][1] == j else bones[k1][1]
+            far2 = bones[k2][0] if bones[k2][1] == j else bones[k2][1]
+            d = pts[far2] - pts[far1]
+            chord = float(np.hypot(*d))
+            if chord < 1e-9:
+                continue
+            offset = abs(float(d[0] * (pts[j] - pts[far1])[1] - d[1] * (pts[j] - pts[far1])[0])) / chord
+            cost = (chord > max_len, offset)
+            if (best is None or cost < best[0]) and inside_fraction(mask, pts[far1], pts[far2]) >= min_inside:
+                best = (cost, j, k1, k2, far1, far2)
+        if best is None:
+            break
+        _, j, k1, k2, far1, far2 = best
+        q1 = bones[k1][2] if bones[k1][1] == j else bones[k1][2][::-1]  # far1 -> j
+        q2 = bones[k2][2] if bones[k2][0] == j else bones[k2][2][::-1]  # j -> far2
+        bones = [b for n, b in enumerate(bones) if n not in (k1, k2)] + [(far1, far2, np.vstack([q1, q2[1:]]))]
     return pts, bones
 
 

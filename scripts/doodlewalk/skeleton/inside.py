@@ -97,3 +97,33 @@ def snap_inside(mask: np.ndarray, xy, radius: int) -> np.ndarray:
         if r > max(h, w):
             return np.array([x, y])
         r *= 2
+
+
+def inside_path(mask: np.ndarray, p, q, reach: float) -> np.ndarray | None:
+    """The path from p to q (full-res px) that stays inside the silhouette and follows its
+    middle: the cheapest 8-connected pixel path, a pixel costing the inverse of its distance
+    to the outline, searched within ``reach`` px of the segment's bounding box. Pixel-centre
+    points, (n, 2) x, y; None when p or q is outside or nothing inside joins them there."""
+    p, q = np.asarray(p, float), np.asarray(q, float)
+    h, w = mask.shape
+    x0, y0 = np.maximum(np.floor(np.minimum(p, q) - reach).astype(int), 0)
+    x1, y1 = np.minimum(np.ceil(np.maximum(p, q) + reach).astype(int) + 1, [w, h])
+    box = np.ascontiguousarray(mask[y0:y1, x0:x1], dtype=np.uint8)
+    start = (int(p[1]) - y0, int(p[0]) - x0)
+    end = (int(q[1]) - y0, int(q[0]) - x0)
+    if not (0 <= start[0] < box.shape[0] and 0 <= start[1] < box.shape[1] and box[start]
+            and 0 <= end[0] < box.shape[0] and 0 <= end[1] < box.shape[1] and box[end]):
+        return None
+    from skimage.graph import route_through_array
+
+    depth = cv2.distanceTransform(box, cv2.DIST_L2, 3)
+    cost = np.where(box > 0, 1.0 / np.maximum(depth, 0.5), np.inf)
+    try:
+        route, _ = route_through_array(cost, start, end, fully_connected=True, geometric=True)
+    except ValueError:
+        return None
+    rows, cols = np.array(route, float).T
+    path = np.column_stack([cols + x0 + 0.5, rows + y0 + 0.5])
+    path[0], path[-1] = p, q
+    return path
+

@@ -9,6 +9,7 @@ from doodlewalk.skeleton.bones import (
     chord_deviation,
     collapse_outside_stubs,
     merge_short_bones,
+    merge_to_cap,
     principal_axis,
     repair_outside,
     split_indices,
@@ -162,10 +163,14 @@ def skeletonize(mask: np.ndarray, settings: SkeletonSettings = SkeletonSettings(
     pts = np.array(pts)
     pts, bones = merge_short_bones(mask, pts, bones, min_len, settings.min_inside)
     pts, bones = repair_outside(mask, pts, bones, settings.min_inside)
+    # The repair can split a thin limb's tip into short bones: merge those where they stay inside.
+    pts, bones = merge_short_bones(mask, pts, bones, min_len, settings.min_inside)
     bones = collapse_outside_stubs(mask, pts, bones, min_len, settings.min_inside)
+    # The splits that keep bones inside come after the cap: merge others back to it.
+    pts, bones = merge_to_cap(mask, pts, bones, settings.max_bones, max_len, settings.min_inside)
     if len(bones) > settings.max_bones:
-        # The splits that keep bones inside the silhouette come after the cap, and one limb is
-        # never dropped: say so rather than exceed the cap in silence.
+        # No merge keeps a bone inside, and one limb is never dropped: say so rather than
+        # exceed the cap in silence.
         log.warning("%s: %d bones, over skeleton.max_bones (%d): the bones split to stay inside the body "
                     "are kept", drawing_name, len(bones), settings.max_bones)
     return skeleton_document(mask, settings, drawing_name, pts, bones, dist, frame)

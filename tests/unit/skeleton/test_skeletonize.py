@@ -200,9 +200,9 @@ def test_ground_truth_tip_counts():
     assert ok >= 0.9 * len(items[:40]), f"tips within one for {ok} of {len(items[:40])}"
 
 
-@pytest.mark.xfail(reason="known weakness: in 5 of the 40 generated drawings one bone is less than 95 % inside "
-                   "(a thin stroke's concave corner, a bone across a narrow gap the working-size blur bridged)",
-                   strict=False)
+@pytest.mark.xfail(reason="known weakness: in 1 of the 40 generated drawings (39_bug8_crayon) one bone is less "
+                   "than 95 % inside: a branch across the narrow gap between two legs that the working-size "
+                   "blur bridged", strict=False)
 def test_ground_truth_skeletons_are_valid():
     items = _ground_truth()
     if not items:
