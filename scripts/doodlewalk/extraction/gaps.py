@@ -96,6 +96,25 @@ def bridge_facing_ends(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np
     return bridged.astype(bool)
 
 
+def drop_open_bridges(filled: np.ndarray, bridges: np.ndarray, ink: np.ndarray, open_px: int) -> np.ndarray:
+    """``filled`` without the long bridges (lines :func:`bridge_facing_ends` drew) that enclose nothing.
+
+    A long bridge is there to close an outline a child did not quite close: the inside it
+    encloses lies against it. One longer than ``open_px`` with no filled inside beside it only
+    joined two separate drawings (a toe pointing at a sun's ray) and is not part of the
+    character; a short one mends a broken stroke (a hip where the pen lifted) and stays.
+    """
+    if not bridges.any():
+        return filled
+    insides = filled & ~ink & ~bridges
+    count, lines, stats, _ = cv2.connectedComponentsWithStats(bridges.astype(np.uint8), connectivity=8)
+    beside = cv2.dilate(insides.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+    kept = np.hypot(stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]) <= open_px
+    kept[np.unique(lines[beside & bridges])] = True
+    kept[0] = True
+    return filled & kept[lines]
+
+
 def inner_strokes(ink: np.ndarray, filled: np.ndarray, gap_px: int) -> np.ndarray | None:
     """The ink pieces lying wholly inside an enclosure, more than ``gap_px`` from what the
     fattened ink (``filled``: grown by ``gap_px``, holes filled) leaves outside; None when

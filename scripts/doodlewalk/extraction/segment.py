@@ -4,7 +4,7 @@ import cv2
 import numpy as np
 
 from doodlewalk.extraction.candidates import group_pieces, score_candidates
-from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, fill_enclosed
+from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, drop_open_bridges, fill_enclosed
 from doodlewalk.extraction.ink import (
     background_gaussian,
     border_bands,
@@ -174,7 +174,9 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         region = (slice(ry0, ry1), slice(rx0, rx1))
         bridged = bridge_facing_ends(ink[region], round(settings.end_gap_fraction * size))
         silhouette = rough.copy()
-        silhouette[region] = fill_enclosed(bridged, max(1, round(settings.gap_fraction * size / 2)))
+        gap = max(1, round(settings.gap_fraction * size / 2))
+        # A bridge longer than the gaps the fill closes anyway must close an outline.
+        silhouette[region] = drop_open_bridges(fill_enclosed(bridged, gap), bridged & ~ink[region], ink[region], 2 * gap)
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
     first = group_pieces(silhouette, 1, settings.speck_fraction)

@@ -444,3 +444,44 @@ def test_hard_cases_characters_touching_an_object_are_cut_without_it(name):
     near_truth = cv2.dilate(truth.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
     assert np.count_nonzero(mask & ~near_truth) < 0.05 * np.count_nonzero(truth)
     assert np.count_nonzero(mask & truth) > 0.85 * np.count_nonzero(truth)
+
+
+STUDY = REPO / "study"
+
+
+@pytest.mark.parametrize("name", ["24_bird_crayon", "21_quadruped_pencil"])
+def test_a_drawing_beside_the_character_is_not_joined_by_a_bridge_that_encloses_nothing(name):
+    """Regression, golden check on the corpus's truth: a toe pointing at a sun's ray (24) and an
+    ear pointing at a scribble above the head (21) were bridged as if closing an outline, and
+    the sun and the scribble became part of the character."""
+    truth = np.array(Image.open(STUDY / "ground_truth" / f"{name}.png")) > 127
+    mask = extract(STUDY / "drawings" / f"{name}.jpg", SETTINGS, with_sprite=False)["mask"] > 0
+    near_truth = cv2.dilate(truth.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+    far = mask & ~cv2.dilate(truth.astype(np.uint8), np.ones((41, 41), np.uint8)).astype(bool)
+    # (the sun was 9 % of the bird, the scribble 4.5 % of the quadruped; what is left is the
+    # inside of the quadruped's curled tail)
+    assert np.count_nonzero(far) < 0.005 * np.count_nonzero(truth), "nothing 20 px or more from the character"
+    assert np.count_nonzero(mask & near_truth) > 0.95 * np.count_nonzero(truth)
+
+
+def test_only_the_long_bridges_that_enclose_nothing_are_dropped():
+    from doodlewalk.extraction.gaps import drop_open_bridges
+
+    ink = np.zeros((120, 240), np.uint8)
+    cv2.ellipse(ink, (60, 60), (40, 40), 0, 20, 340, 1, 3)  # a circle left open on the right
+    cv2.circle(ink, (200, 60), 12, 1, -1)  # a separate blob
+    cv2.line(ink, (60, 100), (60, 112), 1, 3)  # a stroke broken below the circle ...
+    cv2.line(ink, (60, 116), (60, 119), 1, 3)
+    ink = ink > 0
+    bridges = np.zeros_like(ink, np.uint8)
+    cv2.line(bridges, (98, 46), (98, 74), 1, 2)  # closes the circle
+    cv2.line(bridges, (140, 60), (186, 60), 1, 2)  # joins the blob, encloses nothing
+    cv2.line(bridges, (60, 113), (60, 115), 1, 2)  # ... mended by a short bridge
+    bridges = (bridges > 0) & ~ink
+    inside = np.zeros_like(ink, np.uint8)
+    cv2.circle(inside, (60, 60), 38, 1, -1)
+    filled = ink | bridges | (inside > 0)
+    kept = drop_open_bridges(filled, bridges, ink, open_px=10)
+    assert kept[60, 98] and kept[114, 60], "the closing and the short bridge stay"
+    assert not kept[60, 160:180].any(), "the open long bridge goes"
+    assert (kept == (filled & ~(bridges & (np.arange(240)[None, :] >= 130)))).all(), "nothing else changes"
