@@ -70,8 +70,14 @@ becomes a bone. Made robust here:
    than ``max_bone_length`` are split into equal pieces along the path. A
    bone whose straight segment is inside the full-resolution silhouette for
    less than ``min_inside`` of its length is split at the path point farthest
-   from its chord, until it is inside. With more than ``max_bones`` bones the
-   splitting is relaxed, then the least protrusive limbs are dropped.
+   from its chord, until it is inside; one that no split brings inside (its
+   path came from the working copy, where a thin stroke is blurred into its
+   surroundings) gets the path inside the full-resolution silhouette along its
+   middle, once, and is split along that, and short bones those splits leave
+   are merged again where they stay inside. With more than ``max_bones`` bones
+   the splitting is relaxed, then the least protrusive limbs are dropped; splits
+   made to stay inside that take it over the cap are merged back, the
+   straightest first, where the merged bone stays inside.
 9. **A blob without limbs** (a skeleton that is a point) still gets a bone:
    the principal axis of the silhouette through its centroid, from outline to
    outline.
