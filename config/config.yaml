@@ -228,7 +228,8 @@ evolution:
   # against 27/31), so it is off (study/MEASUREMENTS.md, Lag checks).
   lag_checks: 0
   lag_quantile: 0.5
-  # No run is cut for lagging in this many first generations.
+  # No run is cut for lagging in this many first generations (a full run with
+  # 10 and the 0.75 quantile: 22/31 limbed walk, so 0; study/MEASUREMENTS.md).
   lag_warmup_generations: 0
   touch_every: 4
   check_every: 15
