@@ -107,7 +107,7 @@ def drop_open_bridges(filled: np.ndarray, bridges: np.ndarray, ink: np.ndarray, 
     if not bridges.any():
         return filled
     insides = filled & ~ink & ~bridges
-    count, lines, stats, _ = cv2.connectedComponentsWithStats(bridges.astype(np.uint8), connectivity=8)
+    _, lines, stats, _ = cv2.connectedComponentsWithStats(bridges.astype(np.uint8), connectivity=8)
     beside = cv2.dilate(insides.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
     kept = np.hypot(stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]) <= open_px
     kept[np.unique(lines[beside & bridges])] = True
@@ -115,11 +115,16 @@ def drop_open_bridges(filled: np.ndarray, bridges: np.ndarray, ink: np.ndarray, 
     return filled & kept[lines]
 
 
-def inner_strokes(ink: np.ndarray, filled: np.ndarray, gap_px: int) -> np.ndarray | None:
-    """The ink pieces lying wholly inside an enclosure, more than ``gap_px`` from what the
-    fattened ink (``filled``: grown by ``gap_px``, holes filled) leaves outside; None when
-    there are none."""
-    count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+def ink_pieces(ink: np.ndarray) -> tuple[int, np.ndarray]:
+    """(count, labels) of the ink's 8-connected pieces, the background labelled 0."""
+    return cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+
+
+def inner_strokes(pieces: tuple[int, np.ndarray], filled: np.ndarray, gap_px: int) -> np.ndarray | None:
+    """The ink pieces (:func:`ink_pieces`) lying wholly inside an enclosure, more than ``gap_px``
+    from what the fattened ink (``filled``: grown by ``gap_px``, holes filled) leaves outside;
+    None when there are none."""
+    count, pieces = pieces
     if count <= 2:
         return None
     depth = cv2.distanceTransform(filled.astype(np.uint8), cv2.DIST_L2, 3)
@@ -129,7 +134,7 @@ def inner_strokes(ink: np.ndarray, filled: np.ndarray, gap_px: int) -> np.ndarra
     return inner[pieces] if inner.any() else None
 
 
-def enclosed_insides(ink: np.ndarray, gap_px: int) -> np.ndarray:
+def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: tuple[int, np.ndarray] | None = None) -> np.ndarray:
     """The insides that strokes enclose when every gap up to ``2 * gap_px`` is closed.
 
     The strokes are fattened by ``gap_px`` (a disk), which closes such gaps;
@@ -140,11 +145,12 @@ def enclosed_insides(ink: np.ndarray, gap_px: int) -> np.ndarray:
     body. Strokes drawn wholly within an enclosure (a face's eyes and mouth) are
     left out of that judgement: fattened, they would fill a head whose outline
     has a gap as wide as the space between the eyes and the outline. Kept
-    insides grow back by ``gap_px`` to the strokes.
+    insides grow back by ``gap_px`` to the strokes. ``pieces``: the ink's :func:`ink_pieces`,
+    when the caller has them.
     """
     fat = cv2.dilate(ink.astype(np.uint8), disk(gap_px)).astype(bool)
     filled = fill_holes(fat)
-    inner = inner_strokes(ink, filled, gap_px)
+    inner = inner_strokes(pieces if pieces is not None else ink_pieces(ink), filled, gap_px)
     if inner is not None:
         fat = cv2.dilate((ink & ~inner).astype(np.uint8), disk(gap_px)).astype(bool)
         filled = fill_holes(fat)
@@ -172,8 +178,9 @@ def fill_enclosed(ink: np.ndarray, gap_px: int) -> np.ndarray:
     pad = 2 * gap_px + 2
     padded = cv2.copyMakeBorder(ink.astype(np.uint8), pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0) > 0
     solid = padded.copy()
+    pieces = ink_pieces(padded)  # the same at every scale
     scale = 1.0
     while round(scale) <= gap_px:
-        solid |= enclosed_insides(padded, round(scale))
+        solid |= enclosed_insides(padded, round(scale), pieces)
         scale = max(scale * 1.5, round(scale) + 1)
     return fill_holes(solid)[pad:-pad, pad:-pad]

@@ -126,4 +126,3 @@ def inside_path(mask: np.ndarray, p, q, reach: float) -> np.ndarray | None:
     path = np.column_stack([cols + x0 + 0.5, rows + y0 + 0.5])
     path[0], path[-1] = p, q
     return path
-
