@@ -30,9 +30,18 @@ def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
                 main: Callable[[Sequence[str]], int | None]) -> None:
     """Run a stage script's ``run`` under Snakemake, or its ``main`` when executed as a program."""
     snakemake = script_globals.get("snakemake")
+    interrupts = []
+
+    def on_interrupt(signum, frame):
+        # Noted as well as raised: an interrupt that lands inside a C extension's call back into
+        # Python (pybox2d's SWIG conversions, for one) comes out as that extension's own error,
+        # e.g. a TypeError, with the KeyboardInterrupt lost. It is still an interrupt.
+        interrupts.append(signum)
+        raise KeyboardInterrupt
+
     try:
         # Interrupts noted while the job was importing (see doodlewalk/__init__.py) count now.
-        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGINT, on_interrupt)
         if doodlewalk.INTERRUPTED_WHILE_STARTING:
             raise KeyboardInterrupt
         if snakemake is not None:
@@ -41,10 +50,19 @@ def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
         elif script_globals.get("__name__") == "__main__":
             sys.exit(main(sys.argv[1:]) or 0)
     except KeyboardInterrupt:
-        # Ctrl-C: one line in the log, no traceback (the outputs are written atomically, so none
-        # is half-written), and the shell's status for an interrupt.
-        logging.getLogger("doodlewalk").warning("interrupted (Ctrl-C): run the same command again to go on")
-        sys.exit(130)
+        _end_interrupted()
+    except Exception:
+        if not interrupts:
+            raise
+        _end_interrupted()
+
+
+def _end_interrupted() -> None:
+    """Ctrl-C: one line in the log, no traceback (the outputs are written atomically, so none is
+    half-written), and the shell's status for an interrupt."""
+    logging.getLogger("doodlewalk").warning("interrupted (Ctrl-C): run the same command again to go on")
+    sys.exit(130)
+
 
 def add_settings_options(parser: argparse.ArgumentParser, settings_class: type) -> None:
     """One option per field of ``settings_class``, typed and defaulted by the field's default.

@@ -43,3 +43,46 @@ def test_an_interrupted_stage_says_so_in_one_line_and_exits_130(capsys, caplog):
     assert exit_.value.code == 130
     assert [r.getMessage() for r in caplog.records] == ["interrupted (Ctrl-C): run the same command again to go on"]
     assert "Traceback" not in capsys.readouterr().err
+
+
+def test_an_interrupt_that_a_c_extension_turned_into_its_own_error_still_ends_quietly(capsys, caplog):
+    """Regression: Ctrl-C landing inside pybox2d's SWIG conversion of a vector (body.massData) came
+    out as "TypeError: Expected tuple or list of length 2, got length -1", with a traceback."""
+    import os
+    import signal
+
+    from doodlewalk.workflow.cli import stage_entry
+
+    def swig_like(argv):
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            for _ in range(1000):  # the handler runs at the next bytecode boundary
+                pass
+        except KeyboardInterrupt:
+            raise TypeError("Expected tuple or list of length 2, got length -1") from None
+
+    previous = signal.getsignal(signal.SIGINT)
+    try:
+        with caplog.at_level("WARNING"), pytest.raises(SystemExit) as exit_:
+            stage_entry({"__name__": "__main__"}, lambda snakemake: None, swig_like)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert exit_.value.code == 130
+    assert [r.getMessage() for r in caplog.records] == ["interrupted (Ctrl-C): run the same command again to go on"]
+    assert "Traceback" not in capsys.readouterr().err
+
+
+def test_an_error_without_an_interrupt_is_still_raised():
+    import signal
+
+    from doodlewalk.workflow.cli import stage_entry
+
+    def broken(argv):
+        raise TypeError("a real bug")
+
+    previous = signal.getsignal(signal.SIGINT)
+    try:
+        with pytest.raises(TypeError, match="a real bug"):
+            stage_entry({"__name__": "__main__"}, lambda snakemake: None, broken)
+    finally:
+        signal.signal(signal.SIGINT, previous)
