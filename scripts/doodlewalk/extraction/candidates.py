@@ -4,6 +4,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from scipy import ndimage
 
 from doodlewalk.extraction.morphology import disk
 
@@ -20,21 +21,29 @@ class Candidate:
     score: float
 
 
-def border_contact(component: np.ndarray) -> float:
-    """Fraction of a component's outline that lies on the image border (0 to 1)."""
+def border_contact(component: np.ndarray, origin: tuple[int, int] = (0, 0),
+                   image_shape: tuple[int, int] | None = None) -> float:
+    """Fraction of a component's outline that lies on the image border (0 to 1).
+
+    ``component`` may be a window of the image, at ``origin`` (row, column) of an image of
+    ``image_shape``, with a row and column of background on each side that is not the image's edge.
+    """
+    rows, cols = component.shape if image_shape is None else image_shape
     mask = component.astype(np.uint8)
     edge = mask - cv2.erode(mask, np.ones((3, 3), np.uint8), borderType=cv2.BORDER_CONSTANT, borderValue=0)
     outline = int(edge.sum())
     if outline == 0:
         return 0.0
-    frame = np.zeros_like(mask, dtype=bool)
-    frame[:2, :] = frame[-2:, :] = frame[:, :2] = frame[:, -2:] = True
+    y, x = np.ogrid[origin[0] : origin[0] + mask.shape[0], origin[1] : origin[1] + mask.shape[1]]
+    frame = (y < 2) | (y >= rows - 2) | (x < 2) | (x >= cols - 2)
     return float(np.count_nonzero(edge.astype(bool) & frame)) / outline
 
 
-def elongation(component: np.ndarray) -> float:
-    """Ratio of the longer to the shorter side of the component's minimum-area rectangle."""
-    contours, _ = cv2.findContours(component.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+def elongation(component: np.ndarray, origin: tuple[int, int] = (0, 0)) -> float:
+    """Ratio of the longer to the shorter side of the component's minimum-area rectangle
+    (``origin``: the window's (row, column) in the image, as for :func:`border_contact`)."""
+    contours, _ = cv2.findContours(component.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE,
+                                   offset=(int(origin[1]), int(origin[0])))
     (_, _), (w, h), _ = cv2.minAreaRect(np.concatenate(contours))
     return float(max(w, h) / max(1.0, min(w, h)))
 
@@ -73,21 +82,25 @@ def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | No
     pieces = None
     if silhouette is not None:
         _, pieces = cv2.connectedComponents(silhouette.astype(np.uint8), connectivity=8)
+    rows, cols = groups.shape
     candidates = []
-    for label in range(1, count):
-        component = groups == label
-        area = int(np.count_nonzero(component))
-        if area == 0:
+    # Each group is measured in its own box, one pixel wider where that is not the image's edge.
+    for label, box in enumerate(ndimage.find_objects(groups, max_label=count - 1), start=1):
+        if box is None:
             continue
+        y0, x0 = max(0, box[0].start - 1), max(0, box[1].start - 1)
+        window = (slice(y0, min(rows, box[0].stop + 1)), slice(x0, min(cols, box[1].stop + 1)))
+        component = groups[window] == label
+        area = int(np.count_nonzero(component))
         ys, xs = np.nonzero(component)
-        bbox = (int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1)
+        bbox = (int(xs.min()) + x0, int(ys.min()) + y0, int(xs.max()) + 1 + x0, int(ys.max()) + 1 + y0)
         box_area = (bbox[2] - bbox[0]) * (bbox[3] - bbox[1])
         unity = 1.0
         if pieces is not None:
-            piece_areas = np.bincount(pieces[component])
+            piece_areas = np.bincount(pieces[window][component])
             unity = float(piece_areas[1:].max()) / area if len(piece_areas) > 1 else 1.0
-        contact = border_contact(component)
-        stretch = elongation(component)
+        contact = border_contact(component, (y0, x0), (rows, cols))
+        stretch = elongation(component, (y0, x0))
         score = (
             np.sqrt(float(area) * box_area)
             * (0.4 + 0.6 * unity)

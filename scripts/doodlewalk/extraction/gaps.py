@@ -1,5 +1,7 @@
 """Closing a drawing's strokes: broken strokes joined, facing stroke ends bridged, outlines filled."""
 
+from dataclasses import dataclass
+
 import cv2
 import numpy as np
 
@@ -115,26 +117,39 @@ def drop_open_bridges(filled: np.ndarray, bridges: np.ndarray, ink: np.ndarray, 
     return filled & kept[lines]
 
 
-def ink_pieces(ink: np.ndarray) -> tuple[int, np.ndarray]:
-    """(count, labels) of the ink's 8-connected pieces, the background labelled 0."""
-    return cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+@dataclass(frozen=True)
+class InkPieces:
+    """The ink's 8-connected pieces: ``labels`` (the background 0) of ``count`` labels, and the
+    ink pixels' flat indices ``at`` with their labels ``label_at`` (most of a page is paper, so a
+    test over the ink's pixels alone is quicker than one over the image)."""
+
+    count: int
+    labels: np.ndarray
+    at: np.ndarray
+    label_at: np.ndarray
 
 
-def inner_strokes(pieces: tuple[int, np.ndarray], filled: np.ndarray, gap_px: int) -> np.ndarray | None:
+def ink_pieces(ink: np.ndarray) -> InkPieces:
+    """The ink's 8-connected pieces (:class:`InkPieces`)."""
+    count, labels = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+    at = np.flatnonzero(labels)
+    return InkPieces(count, labels, at, labels.ravel()[at])
+
+
+def inner_strokes(pieces: InkPieces, filled: np.ndarray, gap_px: int) -> np.ndarray | None:
     """The ink pieces (:func:`ink_pieces`) lying wholly inside an enclosure, more than ``gap_px``
     from what the fattened ink (``filled``: grown by ``gap_px``, holes filled) leaves outside;
     None when there are none."""
-    count, pieces = pieces
-    if count <= 2:
+    if pieces.count <= 2:
         return None
     depth = cv2.distanceTransform(filled.astype(np.uint8), cv2.DIST_L2, 3)
-    inner = np.ones(count, bool)
-    inner[np.unique(pieces[(depth <= gap_px + 1) & (pieces > 0)])] = False
+    near = depth.ravel()[pieces.at] <= gap_px + 1
+    inner = np.bincount(pieces.label_at[near], minlength=pieces.count) == 0
     inner[0] = False
-    return inner[pieces] if inner.any() else None
+    return inner[pieces.labels] if inner.any() else None
 
 
-def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: tuple[int, np.ndarray] | None = None) -> np.ndarray:
+def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = None) -> np.ndarray:
     """The insides that strokes enclose when every gap up to ``2 * gap_px`` is closed.
 
     The strokes are fattened by ``gap_px`` (a disk), which closes such gaps;

@@ -127,7 +127,8 @@ def _to_rgb_alpha(image: Image.Image) -> tuple[np.ndarray, np.ndarray | None]:
         if np.count_nonzero(alpha < 128) < MIN_TRANSPARENT_FRACTION * alpha.size:
             alpha = None
         return rgb, alpha
-    return np.asarray(image.convert("RGB")), None
+    # An RGB image is read as it is: convert() would copy it first.
+    return np.asarray(image if image.mode == "RGB" else image.convert("RGB")), None
 
 
 def open_photo(path: str | os.PathLike, limits: PhotoLimits = PhotoLimits(), max_side: int | None = None) -> Photo:

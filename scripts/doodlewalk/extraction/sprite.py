@@ -1,5 +1,7 @@
 """The full-resolution mask, the character's size check, and the sprite cut from the photo."""
 
+import math
+
 import cv2
 import numpy as np
 
@@ -14,14 +16,49 @@ def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], mar
     ``margin_px`` grows it by that many full-resolution pixels: the threshold
     cuts through a stroke's soft, anti-aliased edge, and the margin keeps the
     whole line in the sprite.
+
+    Only the window around the silhouette is scaled (the blurred silhouette is exactly 0 beyond
+    its kernel's reach, and so is its scaled copy): a 12-megapixel photo's character covers a
+    fraction of it. The window's edges fall on pixels that map onto whole pixels of the full
+    size, so its pixels are sampled at the same positions as in a scaling of the whole.
     """
     width, height = full_size
-    soft = cv2.GaussianBlur(silhouette.astype(np.float32), (0, 0), 0.8)
-    big = cv2.resize(soft, (width, height), interpolation=cv2.INTER_LINEAR)
-    mask = (big >= 0.5).astype(np.uint8)
+    rows, cols = silhouette.shape
+    mask = np.zeros((height, width), bool)
+    ys, xs = np.nonzero(silhouette.any(axis=1))[0], np.nonzero(silhouette.any(axis=0))[0]
+    if len(ys) == 0:
+        return mask
+    reach = _BLUR_RADIUS + 2  # the blur's kernel, then the scaling's two taps
+    (r0, r1), (y0, y1) = _aligned_window(ys[0] - reach, ys[-1] + 1 + reach, rows, height)
+    (c0, c1), (x0, x1) = _aligned_window(xs[0] - reach, xs[-1] + 1 + reach, cols, width)
+    pad = _BLUR_RADIUS  # the blur sees the same neighbours as in the whole image
+    p0, p1, q0, q1 = max(0, r0 - pad), min(rows, r1 + pad), max(0, c0 - pad), min(cols, c1 + pad)
+    soft = cv2.GaussianBlur(silhouette[p0:p1, q0:q1].astype(np.float32), (0, 0), _BLUR_SIGMA)
+    soft = soft[r0 - p0 : r1 - p0, c0 - q0 : c1 - q0]
+    big = cv2.resize(soft, (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR)
+    mask[y0:y1, x0:x1] = big >= 0.5
     if margin_px >= 1:
-        mask = cv2.dilate(mask, disk(margin_px))
-    return mask.astype(bool)
+        ys, xs = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+        if len(ys):
+            a0, a1 = max(0, ys[0] - margin_px), min(height, ys[-1] + 1 + margin_px)
+            b0, b1 = max(0, xs[0] - margin_px), min(width, xs[-1] + 1 + margin_px)
+            window = mask[a0:a1, b0:b1].astype(np.uint8)
+            mask[a0:a1, b0:b1] = cv2.dilate(window, disk(margin_px), borderValue=0) > 0
+    return mask
+
+
+_BLUR_SIGMA = 0.8
+# OpenCV's Gaussian kernel for a float image spans 2 * round(4 * sigma) + 1 pixels.
+_BLUR_RADIUS = (int(round(_BLUR_SIGMA * 8 + 1)) | 1) // 2
+
+
+def _aligned_window(start: int, stop: int, size: int, full: int) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The working pixels [start, stop) widened to a window whose edges map onto whole full-size
+    pixels (multiples of size / gcd(size, full)), and that window in full-size pixels."""
+    step = size // math.gcd(size, full)
+    begin = max(0, (start // step) * step)
+    end = min(size, -(-stop // step) * step)
+    return (begin, end), (begin * full // size, end * full // size)
 
 
 def check_character_size(mask: np.ndarray, settings: ExtractionSettings) -> tuple[int, int, int, int]:
@@ -69,11 +106,12 @@ def make_sprite(
     """
     x0, y0, x1, y1 = box
     width, height = max(1, round((x1 - x0) * scale)), max(1, round((y1 - y0) * scale))
-    inside_full = mask[y0:y1, x0:x1]
+    inside_full = np.asarray(mask[y0:y1, x0:x1], dtype=bool)
     if (width, height) == (x1 - x0, y1 - y0):
-        alpha = np.where(inside_full, 255, 0).astype(np.uint8)
+        alpha = np.multiply(inside_full.view(np.uint8), 255, dtype=np.uint8)
     else:
-        alpha = cv2.resize(inside_full.astype(np.uint8) * 255, (width, height), interpolation=cv2.INTER_AREA)
+        opaque = np.multiply(inside_full.view(np.uint8), 255, dtype=np.uint8)
+        alpha = cv2.resize(opaque, (width, height), interpolation=cv2.INTER_AREA)
     ratio_x, ratio_y = rgb.shape[1] / mask.shape[1], rgb.shape[0] / mask.shape[0]
     crop = rgb[round(y0 * ratio_y) : round(y1 * ratio_y), round(x0 * ratio_x) : round(x1 * ratio_x)]
     if crop.shape[1] != width or crop.shape[0] != height:
@@ -81,8 +119,10 @@ def make_sprite(
         crop = cv2.resize(crop, (width, height), interpolation=cv2.INTER_AREA if shrink else cv2.INTER_LINEAR)
     colour = np.array(crop, order="C", copy=True)  # the crop may be the decoded photo itself, read-only
     inside = alpha > 0
-    rim = cv2.dilate(inside.astype(np.uint8), disk(rim_px)).astype(bool)
+    rim = cv2.dilate(inside.view(np.uint8), disk(rim_px)).astype(bool)
     edge = rim & ~inside
     if edge.any():
-        colour[~rim] = np.round(colour[edge].mean(axis=0)).astype(np.uint8)
-    return np.dstack([colour, alpha])
+        np.copyto(colour, np.round(colour[edge].mean(axis=0)).astype(np.uint8), where=~rim[:, :, None])
+    rgba = cv2.cvtColor(colour, cv2.COLOR_RGB2RGBA)
+    rgba[:, :, 3] = alpha
+    return rgba

@@ -14,9 +14,11 @@ def write(path: str | os.PathLike, mask: np.ndarray) -> None:
     """Write a boolean mask as an 8-bit PNG with values 0 and 255.
 
     No PNG filter and fast compression: a two-valued mask does not compress
-    better with filters, and writing a 12-megapixel one takes 12 ms instead of 58.
+    better with filters, and writing a 12-megapixel one takes 12 ms instead of 58. The 0/255
+    image is the boolean's bytes times 255, made in one pass with no wider temporary.
     """
-    write_png(path, np.where(mask, 255, 0).astype(np.uint8), level=1, png_filter=cv2.IMWRITE_PNG_FILTER_NONE)
+    pixels = np.multiply(np.asarray(mask, dtype=bool).view(np.uint8), 255, dtype=np.uint8)
+    write_png(path, pixels, level=1, png_filter=cv2.IMWRITE_PNG_FILTER_NONE)
 
 
 def read(path: str | os.PathLike) -> np.ndarray:
