@@ -174,9 +174,7 @@ def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = No
     if count <= 1:
         return np.zeros_like(ink, dtype=bool)
     radius = cv2.distanceTransform(insides.astype(np.uint8), cv2.DIST_L2, 3)
-    widest = np.zeros(count, np.float32)
-    np.maximum.at(widest, labels[insides], radius[insides])  # the insides only: most pixels are not
-    keep = widest >= gap_px
+    keep = np.bincount(labels[radius >= gap_px], minlength=count) > 0  # somewhere at least gap_px wide
     keep[0] = False
     kept = keep[labels].astype(np.uint8)
     return cv2.dilate(kept, disk(gap_px + 1)).astype(bool) & fat

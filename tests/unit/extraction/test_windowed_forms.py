@@ -126,3 +126,32 @@ def test_a_ring_with_a_dot_inside_has_the_dot_as_its_inner_stroke():
     filled = fill_holes(cv2.dilate(ink.astype(np.uint8), disk(2)).astype(bool))
     inner = inner_strokes(ink_pieces(ink), filled, 2)
     assert inner is not None and inner[30, 30] and np.count_nonzero(inner) == 1
+
+
+def enclosed_insides_by_widest(ink, gap_px):
+    """The plain form: every inside's widest point found by ``np.maximum.at``."""
+    fat = cv2.dilate(ink.astype(np.uint8), disk(gap_px)).astype(bool)
+    filled = fill_holes_by_labels(fat)
+    inner = inner_strokes_whole(ink, filled, gap_px)
+    if inner is not None:
+        fat = cv2.dilate((ink & ~inner).astype(np.uint8), disk(gap_px)).astype(bool)
+        filled = fill_holes_by_labels(fat)
+    insides = filled & ~fat
+    count, labels = cv2.connectedComponents(insides.astype(np.uint8), connectivity=4)
+    if count <= 1:
+        return np.zeros_like(ink, dtype=bool)
+    radius = cv2.distanceTransform(insides.astype(np.uint8), cv2.DIST_L2, 3)
+    widest = np.zeros(count, np.float32)
+    np.maximum.at(widest, labels[insides], radius[insides])
+    keep = widest >= gap_px
+    keep[0] = False
+    return cv2.dilate(keep[labels].astype(np.uint8), disk(gap_px + 1)).astype(bool) & fat
+
+
+@hsettings(max_examples=120, deadline=None)
+@given(shapes, st.integers(1, 6))
+def test_enclosed_insides_are_those_the_plain_form_keeps(items, gap_px):
+    from doodlewalk.extraction.gaps import enclosed_insides
+
+    ink = drawn(items)
+    assert np.array_equal(enclosed_insides(ink, gap_px), enclosed_insides_by_widest(ink, gap_px))
