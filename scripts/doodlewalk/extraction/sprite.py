@@ -9,6 +9,10 @@ from doodlewalk.extraction.morphology import disk
 from doodlewalk.extraction.errors import RefusedDrawing
 from doodlewalk.settings import ExtractionSettings
 
+_BLUR_SIGMA = 0.8
+# OpenCV's Gaussian kernel for a float image spans 2 * round(4 * sigma) + 1 pixels.
+_BLUR_RADIUS = (int(round(_BLUR_SIGMA * 8 + 1)) | 1) // 2
+
 
 def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], margin_px: int = 0) -> np.ndarray:
     """Scale a working-size boolean silhouette to ``full_size`` (width, height) with smooth edges.
@@ -45,11 +49,6 @@ def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], mar
             window = mask[a0:a1, b0:b1].astype(np.uint8)
             mask[a0:a1, b0:b1] = cv2.dilate(window, disk(margin_px), borderValue=0) > 0
     return mask
-
-
-_BLUR_SIGMA = 0.8
-# OpenCV's Gaussian kernel for a float image spans 2 * round(4 * sigma) + 1 pixels.
-_BLUR_RADIUS = (int(round(_BLUR_SIGMA * 8 + 1)) | 1) // 2
 
 
 def _aligned_window(start: int, stop: int, size: int, full: int) -> tuple[tuple[int, int], tuple[int, int]]:
@@ -107,11 +106,9 @@ def make_sprite(
     x0, y0, x1, y1 = box
     width, height = max(1, round((x1 - x0) * scale)), max(1, round((y1 - y0) * scale))
     inside_full = np.asarray(mask[y0:y1, x0:x1], dtype=bool)
-    if (width, height) == (x1 - x0, y1 - y0):
-        alpha = np.multiply(inside_full.view(np.uint8), 255, dtype=np.uint8)
-    else:
-        opaque = np.multiply(inside_full.view(np.uint8), 255, dtype=np.uint8)
-        alpha = cv2.resize(opaque, (width, height), interpolation=cv2.INTER_AREA)
+    alpha = np.multiply(inside_full.view(np.uint8), 255, dtype=np.uint8)
+    if (width, height) != (x1 - x0, y1 - y0):
+        alpha = cv2.resize(alpha, (width, height), interpolation=cv2.INTER_AREA)
     ratio_x, ratio_y = rgb.shape[1] / mask.shape[1], rgb.shape[0] / mask.shape[0]
     crop = rgb[round(y0 * ratio_y) : round(y1 * ratio_y), round(x0 * ratio_x) : round(x1 * ratio_x)]
     if crop.shape[1] != width or crop.shape[0] != height:
