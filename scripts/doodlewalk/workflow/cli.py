@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import logging
+import os
 import signal
 import sys
 from typing import Any, Callable, Mapping, Sequence
@@ -24,6 +25,22 @@ LOG_FORMAT = "%(asctime)s %(levelname)s %(name)s: %(message)s"
 def log_to(path: str | None) -> None:
     """Send this process's log records (INFO and up) to ``path``, or to stderr when None."""
     logging.basicConfig(filename=path, level=logging.INFO, format=LOG_FORMAT, force=True)
+
+
+def hold_threads(count: int) -> None:
+    """Hold OpenCV's thread pool to ``count`` threads, the job's declared ``threads``.
+
+    Snakemake sets ``OMP_NUM_THREADS`` and the BLAS libraries' variables for a job, but OpenCV's
+    pip wheels use their own pthreads pool, sized to the machine's cores. Under ``snakemake -j2``
+    two extraction jobs then ran four threads on two cores: measured on a 12-megapixel photo, the
+    same wall time as one thread (0.38 s) for 0.49 CPU seconds instead of 0.39. A pool made later,
+    by a lazy import, reads ``OPENCV_FOR_THREADS_NUM``.
+    """
+    count = max(1, int(count))
+    os.environ["OPENCV_FOR_THREADS_NUM"] = str(count)
+    cv2 = sys.modules.get("cv2")
+    if cv2 is not None:
+        cv2.setNumThreads(count)
 
 
 def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
@@ -46,6 +63,7 @@ def stage_entry(script_globals: Mapping[str, Any], run: Callable[[Any], Any],
             raise KeyboardInterrupt
         if snakemake is not None:
             log_to(snakemake.log[0] if len(snakemake.log) else None)
+            hold_threads(snakemake.threads)
             run(snakemake)
         elif script_globals.get("__name__") == "__main__":
             sys.exit(main(sys.argv[1:]) or 0)

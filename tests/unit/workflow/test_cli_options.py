@@ -2,10 +2,13 @@
 
 import argparse
 import dataclasses
+import logging
+import os
+from types import SimpleNamespace
 
 import pytest
 
-from doodlewalk.workflow.cli import add_settings_options, settings_from_options
+from doodlewalk.workflow.cli import add_settings_options, settings_from_options, stage_entry
 
 
 @dataclasses.dataclass
@@ -33,8 +36,6 @@ def test_options_are_typed_by_their_defaults_and_none_takes_a_number():
 
 
 def test_an_interrupted_stage_says_so_in_one_line_and_exits_130(capsys, caplog):
-    from doodlewalk.workflow.cli import stage_entry
-
     def interrupted(argv):
         raise KeyboardInterrupt
 
@@ -48,10 +49,7 @@ def test_an_interrupted_stage_says_so_in_one_line_and_exits_130(capsys, caplog):
 def test_an_interrupt_that_a_c_extension_turned_into_its_own_error_still_ends_quietly(capsys, caplog):
     """Regression: Ctrl-C landing inside pybox2d's SWIG conversion of a vector (body.massData) came
     out as "TypeError: Expected tuple or list of length 2, got length -1", with a traceback."""
-    import os
     import signal
-
-    from doodlewalk.workflow.cli import stage_entry
 
     def swig_like(argv):
         try:
@@ -75,8 +73,6 @@ def test_an_interrupt_that_a_c_extension_turned_into_its_own_error_still_ends_qu
 def test_an_error_without_an_interrupt_is_still_raised():
     import signal
 
-    from doodlewalk.workflow.cli import stage_entry
-
     def broken(argv):
         raise TypeError("a real bug")
 
@@ -86,3 +82,25 @@ def test_an_error_without_an_interrupt_is_still_raised():
             stage_entry({"__name__": "__main__"}, lambda snakemake: None, broken)
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+def test_a_snakemake_job_holds_opencv_to_its_declared_threads(tmp_path, monkeypatch):
+    # OpenCV's pool ignores OMP_NUM_THREADS, so a `threads: 1` job ran one thread per core.
+    import cv2
+
+    monkeypatch.delenv("OPENCV_FOR_THREADS_NUM", raising=False)
+    job = SimpleNamespace(log=[str(tmp_path / "job.log")], threads=1)
+    before, root = cv2.getNumThreads(), logging.getLogger()
+    handlers, level = root.handlers[:], root.level
+    seen = []
+    try:
+        cv2.setNumThreads(2)
+        stage_entry({"snakemake": job}, lambda snakemake: seen.append(cv2.getNumThreads()), lambda argv: 0)
+        assert seen == [1]
+        assert os.environ["OPENCV_FOR_THREADS_NUM"] == "1"  # for a pool a lazy import makes later
+    finally:
+        cv2.setNumThreads(before)
+        for handler in root.handlers[:]:
+            root.removeHandler(handler)
+            handler.close()
+        root.handlers[:], root.level = handlers, level
