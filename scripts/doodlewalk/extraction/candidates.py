@@ -48,18 +48,41 @@ def elongation(component: np.ndarray, origin: tuple[int, int] = (0, 0)) -> float
     return float(max(w, h) / max(1.0, min(w, h)))
 
 
-def group_pieces(silhouette: np.ndarray, join_px: int, speck_fraction: float) -> tuple[np.ndarray, int]:
+@dataclass(frozen=True)
+class Pieces:
+    """A silhouette's 8-connected pieces: ``labels`` (0 the background) and each label's ``areas``
+    (the background's first). Labelled once, they serve both :func:`group_pieces` and
+    :func:`score_candidates`."""
+
+    labels: np.ndarray
+    areas: np.ndarray
+
+    @property
+    def count(self) -> int:
+        return len(self.areas)
+
+
+def label_pieces(silhouette: np.ndarray) -> Pieces:
+    """The silhouette's 8-connected :class:`Pieces`."""
+    _, labels, stats, _ = cv2.connectedComponentsWithStats(silhouette.astype(np.uint8), connectivity=8)
+    return Pieces(labels, stats[:, cv2.CC_STAT_AREA])
+
+
+def group_pieces(silhouette: np.ndarray, join_px: int, speck_fraction: float,
+                 pieces: Pieces | None = None) -> tuple[np.ndarray, int]:
     """Label the silhouette's pieces, dropping specks and joining pieces closer than ``join_px``.
 
     Returns (labels, count): labels is int32, 0 for background; each group of
     joined pieces shares one label 1..count-1. Only silhouette pixels carry a label.
+    ``pieces``: the silhouette's :func:`label_pieces`, when the caller has them.
     """
-    count, pieces, stats, _ = cv2.connectedComponentsWithStats(silhouette.astype(np.uint8), connectivity=8)
-    if count <= 1:
+    if pieces is None:
+        pieces = label_pieces(silhouette)
+    if pieces.count <= 1:
         return np.zeros(silhouette.shape, np.int32), 1
-    areas = stats[1:, cv2.CC_STAT_AREA]
+    areas = pieces.areas[1:]
     keep = np.concatenate([[False], areas >= speck_fraction * areas.max()])
-    kept = keep[pieces]
+    kept = keep[pieces.labels]
     if join_px >= 1:
         grown = cv2.dilate(kept.astype(np.uint8), disk(join_px))
     else:
@@ -69,7 +92,8 @@ def group_pieces(silhouette: np.ndarray, join_px: int, speck_fraction: float) ->
     return groups, count
 
 
-def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | None = None) -> list[Candidate]:
+def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | None = None,
+                     pieces: Pieces | None = None) -> list[Candidate]:
     """Rank the groups as the main character, best first.
 
     The score is the geometric mean of the group's area and its bounding box's
@@ -77,11 +101,12 @@ def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | No
     spans a small one), times a unity factor (the share of the group's area in
     its largest piece: a word is several letters, a character mostly one
     shape), less for shapes that hug the photo's border or are band-like (a
-    paper edge, a table, a shadow's rim).
+    paper edge, a table, a shadow's rim). The pieces are the silhouette's, or ``pieces`` (its
+    :func:`label_pieces`) when the caller has them; with neither, the unity factor is 1.
     """
-    pieces = None
-    if silhouette is not None:
-        _, pieces = cv2.connectedComponents(silhouette.astype(np.uint8), connectivity=8)
+    labels = pieces.labels if pieces is not None else None
+    if labels is None and silhouette is not None:
+        labels = label_pieces(silhouette).labels
     rows, cols = groups.shape
     candidates = []
     # Each group is measured in its own box, one pixel wider where that is not the image's edge.
@@ -96,8 +121,8 @@ def score_candidates(groups: np.ndarray, count: int, silhouette: np.ndarray | No
         bbox = (int(xs.min()) + x0, int(ys.min()) + y0, int(xs.max()) + 1 + x0, int(ys.max()) + 1 + y0)
         box_area = (bbox[2] - bbox[0]) * (bbox[3] - bbox[1])
         unity = 1.0
-        if pieces is not None:
-            piece_areas = np.bincount(pieces[window][component])
+        if labels is not None:
+            piece_areas = np.bincount(labels[window][component])
             unity = float(piece_areas[1:].max()) / area if len(piece_areas) > 1 else 1.0
         contact = border_contact(component, (y0, x0), (rows, cols))
         stretch = elongation(component, (y0, x0))

@@ -3,7 +3,7 @@
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.candidates import group_pieces, score_candidates
+from doodlewalk.extraction.candidates import group_pieces, label_pieces, score_candidates
 from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, drop_open_bridges, fill_enclosed
 from doodlewalk.extraction.ink import (
     background_gaussian,
@@ -158,8 +158,10 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         # First pass with a small gap finds the character's size; the second
         # fills its outline with a gap tolerance scaled to that size.
         rough = fill_enclosed(ink, 2)
-        rough_groups, rough_count = group_pieces(rough, round(settings.join_fraction * long_side * 0.5), 0.01)
-        rough_candidates = score_candidates(rough_groups, rough_count, rough)
+        rough_pieces = label_pieces(rough)
+        rough_groups, rough_count = group_pieces(rough, round(settings.join_fraction * long_side * 0.5), 0.01,
+                                                 rough_pieces)
+        rough_candidates = score_candidates(rough_groups, rough_count, pieces=rough_pieces)
         if not rough_candidates:
             raise RefusedDrawing("no drawing found: the page looks blank")
         x0, y0, x1, y1 = rough_candidates[0].bbox
@@ -179,12 +181,14 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         silhouette[region] = drop_open_bridges(fill_enclosed(bridged, gap), bridged & ~ink[region], ink[region], 2 * gap)
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
-    first = group_pieces(silhouette, 1, settings.speck_fraction)
-    provisional = score_candidates(*first, silhouette)
+    pieces = label_pieces(silhouette)
+    first = group_pieces(silhouette, 1, settings.speck_fraction, pieces)
+    provisional = score_candidates(*first, pieces=pieces)
     x0, y0, x1, y1 = provisional[0].bbox
     size = max(x1 - x0, y1 - y0)
-    groups, count = group_pieces(silhouette, max(1, round(settings.join_fraction * size)), settings.speck_fraction)
-    candidates = score_candidates(groups, count, silhouette)
+    groups, count = group_pieces(silhouette, max(1, round(settings.join_fraction * size)), settings.speck_fraction,
+                                 pieces)
+    candidates = score_candidates(groups, count, pieces=pieces)
     if not candidates or candidates[0].score <= 0:
         raise RefusedDrawing("no clear character: every shape found runs along the photo's border")
     lookalikes = sum(c.score >= settings.lookalike_score * candidates[0].score for c in candidates)

@@ -97,6 +97,17 @@ def test_candidates_measured_in_their_boxes_score_as_on_the_whole_image(items, j
         assert c.elongation == round(elongation_whole(component), 3)
 
 
+@hsettings(max_examples=80, deadline=None)
+@given(shapes, st.integers(0, 6), st.sampled_from([0.0, 0.05, 0.3]))
+def test_pieces_labelled_once_group_and_score_as_when_each_labels_its_own(items, join_px, speck_fraction):
+    silhouette = drawn(items)
+    pieces = cand.label_pieces(silhouette)
+    own = cand.group_pieces(silhouette, join_px, speck_fraction)
+    shared = cand.group_pieces(silhouette, join_px, speck_fraction, pieces)
+    assert own[1] == shared[1] and np.array_equal(own[0], shared[0])
+    assert cand.score_candidates(*own, silhouette) == cand.score_candidates(*shared, pieces=pieces)
+
+
 def inner_strokes_whole(ink, filled, gap_px):
     count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
     if count <= 2:
