@@ -149,6 +149,26 @@ def inner_strokes(pieces: InkPieces, filled: np.ndarray, gap_px: int) -> np.ndar
     return inner[pieces.labels] if inner.any() else None
 
 
+def dilate_without(ink: np.ndarray, fat: np.ndarray, left_out: np.ndarray, radius: int) -> np.ndarray:
+    """``ink & ~left_out`` dilated by ``disk(radius)``, given ``fat``, all the ink so dilated.
+
+    Only pixels within the disk's reach of a left-out pixel can differ from ``fat``, so only the
+    window around the left-out pixels (a face's eyes and mouth: a small part of the page) is
+    dilated again, with the ink that reaches into it.
+    """
+    ys, xs = np.nonzero(left_out.any(axis=1))[0], np.nonzero(left_out.any(axis=0))[0]
+    rows, cols = ink.shape
+    y0, y1 = max(0, ys[0] - radius), min(rows, ys[-1] + 1 + radius)  # the pixels that may change
+    x0, x1 = max(0, xs[0] - radius), min(cols, xs[-1] + 1 + radius)
+    a0, a1 = max(0, y0 - radius), min(rows, y1 + radius)  # the ink that reaches them
+    b0, b1 = max(0, x0 - radius), min(cols, x1 + radius)
+    kept = (ink[a0:a1, b0:b1] & ~left_out[a0:a1, b0:b1]).astype(np.uint8)
+    grown = cv2.dilate(kept, disk(radius), borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    result = fat.copy()
+    result[y0:y1, x0:x1] = grown[y0 - a0 : y1 - a0, x0 - b0 : x1 - b0] > 0
+    return result
+
+
 def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = None) -> np.ndarray:
     """The insides that strokes enclose when every gap up to ``2 * gap_px`` is closed.
 
@@ -167,7 +187,7 @@ def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = No
     filled = fill_holes(fat)
     inner = inner_strokes(pieces if pieces is not None else ink_pieces(ink), filled, gap_px)
     if inner is not None:
-        fat = cv2.dilate((ink & ~inner).astype(np.uint8), disk(gap_px)).astype(bool)
+        fat = dilate_without(ink, fat, inner, gap_px)
         filled = fill_holes(fat)
     insides = filled & ~fat
     count, labels = cv2.connectedComponents(insides.astype(np.uint8), connectivity=4)

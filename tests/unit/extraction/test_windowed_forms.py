@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings as hsettings, strategies as st
 
 from doodlewalk.extraction import candidates as cand
-from doodlewalk.extraction.gaps import ink_pieces, inner_strokes
+from doodlewalk.extraction.gaps import dilate_without, ink_pieces, inner_strokes
 from doodlewalk.extraction.morphology import disk, fill_holes
 from doodlewalk.extraction.sprite import full_resolution_mask
 
@@ -166,3 +166,20 @@ def test_enclosed_insides_are_those_the_plain_form_keeps(items, gap_px):
 
     ink = drawn(items)
     assert np.array_equal(enclosed_insides(ink, gap_px), enclosed_insides_by_widest(ink, gap_px))
+
+
+@hsettings(max_examples=150, deadline=None)
+@given(shapes, st.integers(0, 1_000_000), st.integers(1, 14))
+def test_a_dilation_redone_around_left_out_pieces_is_the_whole_dilation(items, seed, radius):
+    ink = drawn(items)
+    count, labels = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
+    if count <= 1:
+        return
+    chosen = np.random.default_rng(seed).random(count) < 0.4
+    chosen[0] = False
+    left_out = chosen[labels]
+    if not left_out.any():
+        return
+    fat = cv2.dilate(ink.astype(np.uint8), disk(radius)).astype(bool)
+    whole = cv2.dilate((ink & ~left_out).astype(np.uint8), disk(radius)).astype(bool)
+    assert np.array_equal(dilate_without(ink, fat, left_out, radius), whole)
