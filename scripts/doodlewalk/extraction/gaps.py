@@ -18,13 +18,13 @@ def close_strokes(ink: np.ndarray, radius: int) -> np.ndarray:
     return closed[pad:-pad, pad:-pad].astype(bool)
 
 
-def stroke_ends(ink: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def stroke_ends(ink: np.ndarray, thinned: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Thin the ink to one-pixel lines; return (skeleton, end points as an (n, 2) array of row, column).
 
     An end point is found by the hit-and-miss idea in its counting form: a
-    skeleton pixel with exactly one skeleton neighbour.
+    skeleton pixel with exactly one skeleton neighbour. ``thinned``: a memo of :func:`thin`.
     """
-    skeleton = thin(ink)
+    skeleton = thin(ink, thinned)
     neighbours = cv2.filter2D(skeleton.astype(np.uint8), -1, np.ones((3, 3), np.float32), borderType=cv2.BORDER_CONSTANT)
     ends = np.argwhere(skeleton & (neighbours == 2))
     return skeleton, ends
@@ -48,18 +48,19 @@ def end_directions(skeleton: np.ndarray, ends: np.ndarray, reach: int) -> np.nda
     return directions
 
 
-def bridge_facing_ends(ink: np.ndarray, max_gap_px: int, line_px: int = 2) -> np.ndarray:
+def bridge_facing_ends(ink: np.ndarray, max_gap_px: int, line_px: int = 2, thinned: dict | None = None) -> np.ndarray:
     """Join pairs of stroke ends that continue into each other across a gap up to ``max_gap_px``.
 
     The two ends of a circle a child did not quite close point at each other
     (each within 45 degrees of the line joining them) and are not connected
     near the gap; both are joined by a line ``line_px`` thick. Each end is
     joined at most once, nearest pairs first. Ends on the photo's border and
-    ends of skeleton pieces shorter than the gap (crayon grain) are left alone.
+    ends of skeleton pieces shorter than the gap (crayon grain) are left alone. ``thinned``: a
+    memo of :func:`thin`.
     """
     if max_gap_px < 2:
         return ink
-    skeleton, ends = stroke_ends(ink)
+    skeleton, ends = stroke_ends(ink, thinned)
     rows, cols = ink.shape
     if len(ends) < 2:
         return ink

@@ -123,20 +123,22 @@ def table_region(rgb: np.ndarray, off: np.ndarray, reach_px: int, min_tolerance:
     return cv2.dilate(table.astype(np.uint8), disk(2)).astype(bool)
 
 
-def stroke_radius(ink: np.ndarray) -> float:
+def stroke_radius(ink: np.ndarray, thinned: dict | None = None) -> float:
     """The drawing's typical stroke half-width in pixels: the median distance to the paper along the strokes' middles.
 
     Measured along the thinned strokes, each stroke counts by its length, so a thin
-    outline drawn all around a big filled patch still sets the typical stroke."""
+    outline drawn all around a big filled patch still sets the typical stroke. ``thinned``: a
+    memo of :func:`thin`."""
     if not ink.any():
         return 1.0
-    middles = thin(ink)
+    middles = thin(ink, thinned)
     padded = np.pad(ink.astype(np.uint8), 1)
     distance = cv2.distanceTransform(padded, cv2.DIST_L2, 3)[1:-1, 1:-1]
     return max(1.0, float(np.median(distance[middles]))) if middles.any() else 1.0
 
 
-def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, min_length: float) -> np.ndarray:
+def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, min_length: float,
+                   thinned: dict | None = None) -> np.ndarray:
     """Solid objects lying on the page and running off the photo's border: a pencil, an eraser, a ruler.
 
     Such an object is thicker than the drawing's strokes. Ink that touches the border
@@ -148,14 +150,15 @@ def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, m
     into the photo (at least ``min_length`` of its shorter side from the side it crosses:
     a character's shoe or hand that the photo's edge cuts off does not). Returns the cores, grown by two
     pixels to take their rim: the strokes touching them stay ink. The opening's radius is
-    ``stroke_widths`` times :func:`stroke_radius`, measured only when some ink touches the border.
+    ``stroke_widths`` times :func:`stroke_radius`, measured only when some ink touches the border
+    (``thinned``: a memo of :func:`thin`).
     """
     rows, cols = ink.shape
     frame = np.zeros((rows, cols), dtype=bool)
     frame[:2, :] = frame[-2:, :] = frame[:, :2] = frame[:, -2:] = True
     if not (ink & frame).any():
         return np.zeros((rows, cols), dtype=bool)
-    radius = round(stroke_widths * stroke_radius(ink))
+    radius = round(stroke_widths * stroke_radius(ink, thinned))
     count, pieces = cv2.connectedComponents(ink.astype(np.uint8), connectivity=8)
     touching = np.unique(pieces[frame & ink])
     touching = touching[touching > 0]

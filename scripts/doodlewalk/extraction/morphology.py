@@ -24,7 +24,7 @@ def fill_holes(solid: np.ndarray) -> np.ndarray:
     return framed[1:-1, 1:-1] != 2
 
 
-def thin(mask: np.ndarray) -> np.ndarray:
+def thin(mask: np.ndarray, memo: dict | None = None) -> np.ndarray:
     """One-pixel-wide middle lines of a boolean mask (OpenCV's Zhang-Suen thinning), as a boolean mask.
 
     The same pixels as ``cv2.ximgproc.thinning`` on the whole mask, computed piece by piece: the
@@ -32,6 +32,10 @@ def thin(mask: np.ndarray) -> np.ndarray:
     two 8-connected pieces never share a neighbourhood, so each piece thins alone in its own
     bounding box (one pixel larger on each side). The thinning repeats until nothing changes,
     and each pass scans its whole image; most of a page is paper, so boxes scan less.
+
+    ``memo``: a dict the caller keeps between thinnings of masks that share pieces (the ink before
+    and after the objects around it are taken away, or a window of it). A piece's lines depend
+    only on its box's pixels, so a box already thinned is looked up, not thinned again.
     """
     count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     rows, cols = mask.shape
@@ -40,5 +44,11 @@ def thin(mask: np.ndarray) -> np.ndarray:
         x, y, width, height = stats[label, :4]
         box = (slice(max(y - 1, 0), min(y + height + 1, rows)), slice(max(x - 1, 0), min(x + width + 1, cols)))
         piece = (labels[box] == label).astype(np.uint8) * 255
-        lines[box] |= cv2.ximgproc.thinning(piece) > 0
+        if memo is None:
+            lines[box] |= cv2.ximgproc.thinning(piece) > 0
+            continue
+        key = (piece.shape, piece.tobytes())
+        if key not in memo:
+            memo[key] = cv2.ximgproc.thinning(piece) > 0
+        lines[box] |= memo[key]
     return lines

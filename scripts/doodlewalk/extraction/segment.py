@@ -150,8 +150,9 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         table = table_region(work, off_paper(paper, settings.off_paper_ratio),
                              round(settings.off_paper_margin * long_side))
         surroundings = ink & table
+        thinned: dict = {}  # the character's strokes are thinned once, for both border_objects and the bridges
         surroundings |= border_objects(ink & ~surroundings, settings.object_stroke_widths,
-                                       settings.object_min_solidity, settings.object_min_length)
+                                       settings.object_min_solidity, settings.object_min_length, thinned)
         surroundings |= border_bands(ink & ~surroundings, settings.border_band_fraction, canvas)
         ink &= ~surroundings
         stats["surroundings_fraction"] = round(float(np.count_nonzero(surroundings)) / ink.size, 5)
@@ -174,7 +175,7 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         rx0, ry0 = np.maximum(boxes[:, :2].min(axis=0) - reach, 0)
         rx1, ry1 = np.minimum(boxes[:, 2:].max(axis=0) + reach, [cols, rows])
         region = (slice(ry0, ry1), slice(rx0, rx1))
-        bridged = bridge_facing_ends(ink[region], round(settings.end_gap_fraction * size))
+        bridged = bridge_facing_ends(ink[region], round(settings.end_gap_fraction * size), thinned=thinned)
         silhouette = rough.copy()
         gap = max(1, round(settings.gap_fraction * size / 2))
         # A bridge longer than the gaps the fill closes anyway must close an outline.

@@ -183,3 +183,19 @@ def test_a_dilation_redone_around_left_out_pieces_is_the_whole_dilation(items, s
     fat = cv2.dilate(ink.astype(np.uint8), disk(radius)).astype(bool)
     whole = cv2.dilate((ink & ~left_out).astype(np.uint8), disk(radius)).astype(bool)
     assert np.array_equal(dilate_without(ink, fat, left_out, radius), whole)
+
+
+@hsettings(max_examples=100, deadline=None)
+@given(shapes, st.integers(0, 1_000_000))
+def test_thinning_with_a_memo_shared_by_a_mask_and_its_cut_window_gives_each_its_own_lines(items, seed):
+    from doodlewalk.extraction.morphology import thin
+
+    ink = drawn(items)
+    rng = np.random.default_rng(seed)
+    y0, x0 = rng.integers(0, 30), rng.integers(0, 50)
+    window = (slice(y0, y0 + rng.integers(20, 80)), slice(x0, x0 + rng.integers(20, 120)))
+    fewer = ink.copy()
+    fewer[rng.integers(0, 80), :] = False  # a piece cut in two: its halves are thinned anew
+    memo: dict = {}
+    assert np.array_equal(thin(ink, memo), thin(ink))
+    assert np.array_equal(thin(fewer[window], memo), thin(fewer[window]))
