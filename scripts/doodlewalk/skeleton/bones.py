@@ -325,7 +325,12 @@ def collapse_outside_stubs(mask, pts, bones, min_len, min_inside):
     Where the working-size blur filled a concave corner or bridged a narrow gap
     of the full-resolution silhouette, a tiny bone can cross the outside; its
     far joint is merged into its near joint (the one with the higher degree),
-    most-outside first, as long as at least one bone remains.
+    most-outside first, as long as at least one bone remains. Where that merge
+    would take a bone of the far joint outside that was inside and is too long to be
+    contracted in turn (the stub joined two strokes that
+    meet only farther on, as the blur bridged the narrow V between two legs
+    below the knee where they meet), the stub is instead replaced by
+    :func:`reattach_stub`'s bone, when there is one.
     """
     bones = list(bones)
     while len(bones) > 1:
@@ -341,5 +346,70 @@ def collapse_outside_stubs(mask, pts, bones, min_len, min_inside):
         a, b, path = bones.pop(worst[1])
         deg = np.bincount(np.array([[x, y] for x, y, _ in bones] + [[a, b]]).ravel(), minlength=len(pts))
         keep, gone = (a, b) if deg[a] >= deg[b] else (b, a)
-        bones = [(keep if x == gone else x, keep if y == gone else y, p) for x, y, p in bones]
+        merged = [(keep if x == gone else x, keep if y == gone else y, p) for x, y, p in bones]
+        # A short bone the merge takes outside is contracted in turn; a long one would stay.
+        moved_outside = any(float(np.hypot(*(pts[y] - pts[x]))) >= min_len
+                            and inside_fraction(mask, pts[x], pts[y]) < min_inside
+                            <= inside_fraction(mask, pts[old[0]], pts[old[1]])
+                            for (x, y, _), old in zip(merged, bones) if gone in old[:2])
+        replacement = reattach_stub(mask, pts, bones, a, b, min_len, min_inside) if moved_outside else None
+        if replacement is None:
+            bones = merged
+            continue
+        bones = drop_redundant_leaf(pts, bones + [replacement], b if replacement[1] == a else a, 0.25 * min_len)
     return bones
+
+
+def drop_redundant_leaf(pts, bones, joint, tolerance):
+    """``bones`` without the one bone of ``joint`` when ``joint`` is a leaf lying within
+    ``tolerance`` px of a sibling's segment (a bone from the same parent joint): the remnant of a
+    route the re-attachment replaced, running along a stroke that the sibling already covers."""
+    own = [i for i, (x, y, _) in enumerate(bones) if joint in (x, y)]
+    if len(own) != 1:
+        return bones
+    x, y, _ = bones[own[0]]
+    parent = y if x == joint else x
+    point = np.asarray(pts[joint], float)
+    for i, (u, v, _) in enumerate(bones):
+        if i == own[0] or parent not in (u, v):
+            continue
+        start, end = np.asarray(pts[parent], float), np.asarray(pts[v if u == parent else u], float)
+        span = end - start
+        t = np.clip(np.dot(point - start, span) / max(float(np.dot(span, span)), 1e-12), 0.0, 1.0)
+        if float(np.hypot(*(start + t * span - point))) <= tolerance:
+            return [bone for k, bone in enumerate(bones) if k != own[0]]
+    return bones
+
+
+def reattach_stub(mask, pts, bones, a, b, min_len, min_inside):
+    """The bone that joins the two sides of the tree which removing stub a-b leaves, inside the
+    silhouette: from a joint of one side (not the stub's own) to the stub's joint on the other,
+    at least ``min_len`` long, the shortest such; None when none is inside.
+
+    ``bones`` is the tree without the stub. The two strokes a stub wrongly joined meet farther
+    on (two legs at their knee), where the tree already has a joint of the other side."""
+    neighbours: dict[int, list[int]] = {}
+    for x, y, _ in bones:
+        neighbours.setdefault(x, []).append(y)
+        neighbours.setdefault(y, []).append(x)
+
+    def side(start):
+        seen, todo = {start}, [start]
+        while todo:
+            for n in neighbours.get(todo.pop(), []):
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        return seen
+
+    best = None
+    for own, other in ((a, b), (b, a)):
+        for j in side(own) - {own}:
+            length = float(np.hypot(*(pts[other] - pts[j])))
+            if length >= min_len and (best is None or length < best[0]) \
+                    and inside_fraction(mask, pts[j], pts[other]) >= min_inside:
+                best = (length, j, other)
+    if best is None:
+        return None
+    _, j, other = best
+    return (j, other, np.array([pts[j], pts[other]], float))

@@ -200,10 +200,9 @@ def test_ground_truth_tip_counts():
     assert ok >= 0.9 * len(items[:40]), f"tips within one for {ok} of {len(items[:40])}"
 
 
-@pytest.mark.xfail(reason="known weakness: in 1 of the 40 generated drawings (39_bug8_crayon) one bone is less "
-                   "than 95 % inside: a branch across the narrow gap between two legs that the working-size "
-                   "blur bridged", strict=False)
 def test_ground_truth_skeletons_are_valid():
+    # 39_bug8_crayon failed until a stub across the narrow V between two legs was re-attached at
+    # their knee instead of merged across the V (bones.reattach_stub).
     items = _ground_truth()
     if not items:
         pytest.skip(f"no generated ground truth in {GROUND_TRUTH}")
