@@ -3,7 +3,7 @@
 Run: ``PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_thinning.py [--repeats 3]``.
 
 The extraction thins its ink twice per photo (the typical stroke width, and the stroke ends
-whose gaps it bridges). For every corpus photo (study/drawings), hard case (study/hard_cases)
+whose gaps it bridges; the second time the character's pieces come from a memo of the first). For every corpus photo (study/drawings), hard case (study/hard_cases)
 and real drawing (../shared/drawings/photos), the masks the extraction hands to
 ``doodlewalk.extraction.morphology.thin`` are recorded; then, in the same process and taking
 turns, each is thinned by ``thin`` and by ``cv2.ximgproc.thinning`` on the whole mask. Prints
