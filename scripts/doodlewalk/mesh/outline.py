@@ -4,7 +4,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
-from scipy.ndimage import map_coordinates
+from scipy.ndimage import distance_transform_edt, map_coordinates
 from skimage.measure import find_contours
 
 from doodlewalk.mesh.geometry import point_in_ring, signed_area
@@ -71,7 +71,11 @@ def trace_outline(mask: np.ndarray, settings: MeshSettings) -> Outline:
     blur = BINARY_OUTLINE_BLUR if factor == 1.0 else OUTLINE_BLUR
     coverage = cv2.GaussianBlur(np.pad(crop.astype(np.float32) / 255.0, PAD), (0, 0), blur)
     inside = (coverage > 0.5).astype(np.uint8)
-    distance = cv2.distanceTransform(inside, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * float(0.5 * (sx + sy))
+    # The exact Euclidean distance, computed alike on every machine: OpenCV's DIST_MASK_PRECISE
+    # differs in its last bits with its thread count, and from call to call on one thread (the
+    # alignment of its row buffers), and a last bit can move an outline point, so a rerun gave
+    # another mesh.
+    distance = distance_transform_edt(inside).astype(np.float32) * float(0.5 * (sx + sy))
     rings = []
     for contour in find_contours(coverage, 0.5):
         ring = np.column_stack([x0 + (contour[:, 1] - PAD + 0.5) * sx, y0 + (contour[:, 0] - PAD + 0.5) * sy])[:-1]
