@@ -88,7 +88,9 @@ def test_a_snakemake_job_holds_opencv_to_its_declared_threads(tmp_path, monkeypa
     # OpenCV's pool ignores OMP_NUM_THREADS, so a `threads: 1` job ran one thread per core.
     import cv2
 
-    monkeypatch.delenv("OPENCV_FOR_THREADS_NUM", raising=False)
+    # setenv records the variable's first state, so the value the stage entry sets is undone too
+    # (delenv of an absent variable records nothing, and the 1 leaked into later tests' subprocesses).
+    monkeypatch.setenv("OPENCV_FOR_THREADS_NUM", "2")
     job = SimpleNamespace(log=[str(tmp_path / "job.log")], threads=1)
     before, root = cv2.getNumThreads(), logging.getLogger()
     handlers, level = root.handlers[:], root.level
