@@ -3,7 +3,7 @@
 #   make reproduce   the paper's setting: every drawing, five seeds (snakemake -j2)
 #   make demo        a small configuration that finishes in a few minutes
 #   make animate DRAWINGS=path   the characters of your own folder of photos (no study)
-#   make test        formatting, lint, dry-run and the test suite
+#   make test        formatting, lint, dry-run and the test suite (on both cores, a file per worker)
 #   make test-fast   the unit tests on both cores (the inner loop, under two minutes)
 #   make report      results/report.html: the study's figures and tables, captioned
 #   make measure     make reproduce under /usr/bin/time -v (wall time, largest process's peak memory)
@@ -67,7 +67,7 @@ test: $(STAMP)
 	$(BIN)/snakefmt --check Snakefile workflow/rules/
 	$(BIN)/snakemake --lint
 	$(BIN)/snakemake -n --quiet rules
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow" -n 2 --dist loadfile tests/unit tests/project
