@@ -5,7 +5,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.morphology import disk, fill_holes, thin
+from doodlewalk.extraction.morphology import disk, fill_holes, thin, window_around
 
 
 def close_strokes(ink: np.ndarray, radius: int) -> np.ndarray:
@@ -191,14 +191,26 @@ def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = No
         fat = dilate_without(ink, fat, inner, gap_px)
         filled = fill_holes(fat)
     insides = filled & ~fat
-    count, labels = cv2.connectedComponents(insides.astype(np.uint8), connectivity=4)
-    if count <= 1:
-        return np.zeros_like(ink, dtype=bool)
-    radius = cv2.distanceTransform(insides.astype(np.uint8), cv2.DIST_L2, 3)
+    result = np.zeros_like(ink, dtype=bool)
+    # The insides lie within the outlines, a part of the page: their labels and their growth back
+    # to the strokes are found in windows around them, with the same pixels as over the whole page.
+    # (The distances are not: OpenCV's distance transform, by Intel's IPP, rounds a sum's last bit
+    # differently at another place in the image.)
+    box = window_around(insides, 1)
+    if box is None:
+        return result
+    inside = insides[box]
+    count, labels = cv2.connectedComponents(inside.view(np.uint8), connectivity=4)
+    radius = cv2.distanceTransform(insides.view(np.uint8), cv2.DIST_L2, 3)[box]
     keep = np.bincount(labels[radius >= gap_px], minlength=count) > 0  # somewhere at least gap_px wide
     keep[0] = False
-    kept = keep[labels].astype(np.uint8)
-    return cv2.dilate(kept, disk(gap_px + 1)).astype(bool) & fat
+    if not keep.any():
+        return result
+    kept = np.zeros_like(ink, dtype=bool)
+    kept[box] = keep[labels]
+    grow = window_around(kept, gap_px + 1)  # everything the dilation below can reach
+    result[grow] = cv2.dilate(kept[grow].view(np.uint8), disk(gap_px + 1)).view(bool) & fat[grow]
+    return result
 
 
 def fill_enclosed(ink: np.ndarray, gap_px: int) -> np.ndarray:

@@ -10,6 +10,17 @@ def disk(radius: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
 
 
+def window_around(mask: np.ndarray, margin: int) -> tuple[slice, slice] | None:
+    """The bounding box of ``mask``'s True pixels grown by ``margin`` pixels on each side and
+    clipped to the image, as a pair of slices; None when the mask is empty."""
+    ys, xs = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+    if len(ys) == 0:
+        return None
+    rows, cols = mask.shape
+    return (slice(max(0, ys[0] - margin), min(rows, ys[-1] + 1 + margin)),
+            slice(max(0, xs[0] - margin), min(cols, xs[-1] + 1 + margin)))
+
+
 def fill_holes(solid: np.ndarray) -> np.ndarray:
     """A boolean mask with every region not connected to the image border filled.
 

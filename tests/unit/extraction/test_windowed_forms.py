@@ -199,3 +199,15 @@ def test_thinning_with_a_memo_shared_by_a_mask_and_its_cut_window_gives_each_its
     memo: dict = {}
     assert np.array_equal(thin(ink, memo), thin(ink))
     assert np.array_equal(thin(fewer[window], memo), thin(fewer[window]))
+
+
+def test_the_window_around_a_mask_is_its_box_grown_and_clipped_to_the_image():
+    from doodlewalk.extraction.morphology import window_around
+
+    mask = np.zeros((10, 20), bool)
+    assert window_around(mask, 3) is None
+    mask[4:6, 1:9] = True
+    assert window_around(mask, 0) == (slice(4, 6), slice(1, 9))
+    assert window_around(mask, 3) == (slice(1, 9), slice(0, 12))
+    mask[9, 19] = True
+    assert window_around(mask, 2) == (slice(2, 10), slice(0, 20))
