@@ -91,30 +91,26 @@ def read_json(path: str | os.PathLike) -> Any:
         raise ArtifactError(f"{path}: not a readable JSON file ({error})") from error
 
 
-def encode_png(image: np.ndarray, level: int = 6, png_filter: int | None = None, bilevel: bool = False) -> bytes:
+def encode_png(image: np.ndarray, level: int = 6, png_filter: int | None = None) -> bytes:
     """PNG bytes of an 8-bit gray, BGR or BGRA image (OpenCV channel order).
 
     ``level`` is zlib's compression level (1 fast ... 9 small) and
     ``png_filter`` one of OpenCV's ``IMWRITE_PNG_FILTER_*`` (None: libpng's
     adaptive choice per row, the slowest); both are fixed by the caller, so
-    the same pixels give the same bytes. ``bilevel``: a gray image written with
-    one bit a pixel, each byte's lowest bit.
+    the same pixels give the same bytes.
     """
     params = [cv2.IMWRITE_PNG_COMPRESSION, level]
     if png_filter is not None:
         params += [cv2.IMWRITE_PNG_FILTER, png_filter]
-    if bilevel:
-        params += [cv2.IMWRITE_PNG_BILEVEL, 1]
     ok, buffer = cv2.imencode(".png", image, params)
     if not ok:
         raise ArtifactError("could not encode PNG")
     return buffer.tobytes()
 
 
-def write_png(path: str | os.PathLike, image: np.ndarray, level: int = 6, png_filter: int | None = None,
-              bilevel: bool = False) -> None:
+def write_png(path: str | os.PathLike, image: np.ndarray, level: int = 6, png_filter: int | None = None) -> None:
     """Write an 8-bit image (gray, BGR or BGRA) as PNG atomically (see :func:`encode_png`)."""
-    write_bytes(path, encode_png(image, level, png_filter, bilevel))
+    write_bytes(path, encode_png(image, level, png_filter))
 
 
 def write_photo_png(path: str | os.PathLike, image: np.ndarray) -> None:

@@ -45,3 +45,16 @@ def test_an_8_bit_mask_of_earlier_versions_still_reads(tmp_path):
     mask = np.eye(9, dtype=bool)
     cv2.imwrite(str(tmp_path / "old.png"), mask.view(np.uint8) * 255)
     assert np.array_equal(mask_png.read(tmp_path / "old.png"), mask)
+
+
+@settings(max_examples=40, deadline=None)
+@given(arrays(bool, st.tuples(st.integers(1, 40), st.integers(1, 40))))
+def test_the_png_is_well_formed_and_pillow_reads_the_same_pixels(tmp_path_factory, mask):
+    # Pillow's verify() checks every chunk's checksum; widths that are not a multiple of 8 end
+    # their rows in a part-filled byte.
+    path = tmp_path_factory.mktemp("mask") / "mask.png"
+    mask_png.write(path, mask)
+    with Image.open(path) as image:
+        image.verify()
+    with Image.open(path) as image:
+        assert image.size == (mask.shape[1], mask.shape[0]) and np.array_equal(np.asarray(image), mask)
