@@ -3,7 +3,7 @@
 Run: ``PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_extraction_vs.py BASELINE_ROOT
 [PHOTO ...] [--rounds 3] [--repeats 5] [--threads 1]``, where BASELINE_ROOT is another checkout of doodlewalk
 (``git worktree add /tmp/baseline COMMIT``) and the photos default to the four the measurements
-quote: two 12-megapixel phone photos (02_person_marker, and the real garlic_photo_rotated PNG when
+quote: two 12-megapixel phone photos (02_person_marker, and the real garlic_photo_rotated, a JPEG named .png, when
 ../shared is there) and two corpus drawings.
 
 Each round runs one fresh interpreter per checkout, the baseline first, each timing
