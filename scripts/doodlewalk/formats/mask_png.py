@@ -25,8 +25,8 @@ def encode(mask: np.ndarray) -> bytes:
     """The PNG bytes of a boolean mask (rows, columns, both at least 1): 1-bit grayscale, 0 paper,
     1 character, no PNG filter, zlib level 1.
 
-    Written here rather than by OpenCV (its ``IMWRITE_PNG_BILEVEL``), which packs the bits a pixel
-    at a time: measured on a 12-megapixel mask, 4 ms against 15 ms, the same size (22 KB, a third
+    Written here rather than by OpenCV (its ``IMWRITE_PNG_BILEVEL``), which is slower at the same
+    settings: measured on a 12-megapixel mask, 4 ms against 15 ms, the same size (22 KB, a third
     of the 8-bit 0/255 PNG's). A two-valued mask does not compress better with filters.
     """
     mask = np.asarray(mask, dtype=bool)
