@@ -157,16 +157,13 @@ def dilate_without(ink: np.ndarray, fat: np.ndarray, left_out: np.ndarray, radiu
     window around the left-out pixels (a face's eyes and mouth: a small part of the page) is
     dilated again, with the ink that reaches into it.
     """
-    ys, xs = np.nonzero(left_out.any(axis=1))[0], np.nonzero(left_out.any(axis=0))[0]
-    rows, cols = ink.shape
-    y0, y1 = max(0, ys[0] - radius), min(rows, ys[-1] + 1 + radius)  # the pixels that may change
-    x0, x1 = max(0, xs[0] - radius), min(cols, xs[-1] + 1 + radius)
-    a0, a1 = max(0, y0 - radius), min(rows, y1 + radius)  # the ink that reaches them
-    b0, b1 = max(0, x0 - radius), min(cols, x1 + radius)
-    kept = (ink[a0:a1, b0:b1] & ~left_out[a0:a1, b0:b1]).astype(np.uint8)
+    rows, cols = window_around(left_out, radius)  # the pixels that may change
+    reach = window_around(left_out, 2 * radius)  # the ink that reaches them
+    kept = (ink[reach] & ~left_out[reach]).astype(np.uint8)
     grown = cv2.dilate(kept, disk(radius), borderType=cv2.BORDER_CONSTANT, borderValue=0)
     result = fat.copy()
-    result[y0:y1, x0:x1] = grown[y0 - a0 : y1 - a0, x0 - b0 : x1 - b0] > 0
+    y0, x0 = reach[0].start, reach[1].start
+    result[rows, cols] = grown[rows.start - y0 : rows.stop - y0, cols.start - x0 : cols.stop - x0] > 0
     return result
 
 

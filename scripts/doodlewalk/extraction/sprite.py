@@ -5,7 +5,7 @@ import math
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.morphology import disk
+from doodlewalk.extraction.morphology import disk, window_around
 from doodlewalk.extraction.errors import RefusedDrawing
 from doodlewalk.settings import ExtractionSettings
 
@@ -29,12 +29,12 @@ def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], mar
     width, height = full_size
     rows, cols = silhouette.shape
     mask = np.zeros((height, width), bool)
-    ys, xs = np.nonzero(silhouette.any(axis=1))[0], np.nonzero(silhouette.any(axis=0))[0]
-    if len(ys) == 0:
+    box = window_around(silhouette, 0)
+    if box is None:
         return mask
     reach = _BLUR_RADIUS + 2  # the blur's kernel, then the scaling's two taps
-    (r0, r1), (y0, y1) = _aligned_window(ys[0] - reach, ys[-1] + 1 + reach, rows, height)
-    (c0, c1), (x0, x1) = _aligned_window(xs[0] - reach, xs[-1] + 1 + reach, cols, width)
+    (r0, r1), (y0, y1) = _aligned_window(box[0].start - reach, box[0].stop + reach, rows, height)
+    (c0, c1), (x0, x1) = _aligned_window(box[1].start - reach, box[1].stop + reach, cols, width)
     pad = _BLUR_RADIUS  # the blur sees the same neighbours as in the whole image
     p0, p1, q0, q1 = max(0, r0 - pad), min(rows, r1 + pad), max(0, c0 - pad), min(cols, c1 + pad)
     soft = cv2.GaussianBlur(silhouette[p0:p1, q0:q1].astype(np.float32), (0, 0), _BLUR_SIGMA)
@@ -42,12 +42,9 @@ def full_resolution_mask(silhouette: np.ndarray, full_size: tuple[int, int], mar
     big = cv2.resize(soft, (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR)
     mask[y0:y1, x0:x1] = big >= 0.5
     if margin_px >= 1:
-        ys, xs = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
-        if len(ys):
-            a0, a1 = max(0, ys[0] - margin_px), min(height, ys[-1] + 1 + margin_px)
-            b0, b1 = max(0, xs[0] - margin_px), min(width, xs[-1] + 1 + margin_px)
-            window = mask[a0:a1, b0:b1].astype(np.uint8)
-            mask[a0:a1, b0:b1] = cv2.dilate(window, disk(margin_px), borderValue=0) > 0
+        grown = window_around(mask, margin_px)
+        if grown is not None:
+            mask[grown] = cv2.dilate(mask[grown].astype(np.uint8), disk(margin_px), borderValue=0) > 0
     return mask
 
 
