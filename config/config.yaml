@@ -48,10 +48,13 @@ extraction:
   off_paper_margin: 0.03
   # A pencil or eraser lying on the page and running off it: ink at the border
   # that is this many stroke half-widths thick, this solid, and reaches this far
-  # (fraction of the shorter side) into the photo.
+  # (fraction of the shorter side) into the photo. Paper it encloses with the
+  # border where the paper's estimate dips below this fraction of its median is
+  # the object's own colour (a wide eraser).
   object_stroke_widths: 2.5
   object_min_solidity: 0.85
   object_min_length: 0.15
+  object_paper_ratio: 0.8
   # Pieces this close (fraction of the character's size) are one character.
   join_fraction: 0.01
   # Pieces smaller than this fraction of the largest piece are specks.

@@ -64,6 +64,10 @@ class ExtractionSettings:
         its convex hull (a bar, a block), and it reaches at least
         object_min_length of the photo's shorter side into the photo from the
         border it crosses (a shoe cut off by the photo's edge does not).
+    object_paper_ratio: paper that such ink encloses with the border, where the
+        paper's estimated whiteness is below this fraction of its median, is
+        the object's own colour (a block wider than paper_window, whose inside
+        the estimate takes for paper): it counts as the object's (0 turns this off).
     join_fraction: pieces closer than this (fraction of the character's size)
         belong to one character.
     speck_fraction: pieces smaller than this fraction of the largest piece's
@@ -110,6 +114,7 @@ class ExtractionSettings:
     object_stroke_widths: float = 2.5
     object_min_solidity: float = 0.85
     object_min_length: float = 0.15
+    object_paper_ratio: float = 0.8
     join_fraction: float = 0.01
     speck_fraction: float = 0.01
     min_character_fraction: float = 0.03

@@ -139,6 +139,12 @@ properties:
         maximum: 1
         description: Such an object reaches at least this fraction of the photo's shorter side into the photo from the border it crosses (a shoe that the photo's edge cuts off does not).
         default: 0.15
+      object_paper_ratio:
+        type: number
+        minimum: 0
+        maximum: 1
+        description: Paper that such ink encloses with the border, where the paper's estimated whiteness is below this fraction of its median, is the object's own colour (a block wider than the paper's estimation window, whose inside the estimate takes for paper) and counts as the object's (0 turns this off).
+        default: 0.8
       join_fraction:
         type: number
         minimum: 0

@@ -10,7 +10,7 @@ import functools
 import cv2
 import numpy as np
 
-from doodlewalk.extraction.morphology import disk, thin
+from doodlewalk.extraction.morphology import disk, thin, window_around
 
 
 def working_copy(rgb: np.ndarray, working_size: int) -> np.ndarray:
@@ -138,7 +138,8 @@ def stroke_radius(ink: np.ndarray, thinned: dict | None = None) -> float:
 
 
 def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, min_length: float,
-                   thinned: dict | None = None) -> np.ndarray:
+                   thinned: dict | None = None, level: np.ndarray | None = None,
+                   paper_ratio: float = 0.0, window_px: int = 1) -> np.ndarray:
     """Solid objects lying on the page and running off the photo's border: a pencil, an eraser, a ruler.
 
     Such an object is thicker than the drawing's strokes. Ink that touches the border
@@ -152,6 +153,15 @@ def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, m
     pixels to take their rim: the strokes touching them stay ink. The opening's radius is
     ``stroke_widths`` times :func:`stroke_radius`, measured only when some ink touches the border
     (``thinned``: a memo of :func:`thin`).
+
+    An object wider than the paper's estimation window (:func:`paper_level`, ``window_px``) is
+    ink only along its edges: inside it the estimate takes the object's colour for the paper's.
+    With ``level`` (the paper's estimate) and ``paper_ratio`` > 0, the paper that the
+    border-touching ink encloses, the border counting as a stroke (:func:`enclosed_with_border`),
+    is the object's own inside where the estimate there is below ``paper_ratio`` times the
+    estimate on the paper around it (:func:`object_insides`): the outline of a block is then a
+    solid block. A character's inside has the whiteness of the paper around it, so it stays an
+    outline.
     """
     rows, cols = ink.shape
     frame = np.zeros((rows, cols), dtype=bool)
@@ -165,7 +175,10 @@ def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, m
     objects = np.zeros((rows, cols), dtype=bool)
     if len(touching) == 0 or radius < 1:
         return objects
-    selected = np.isin(pieces, touching).astype(np.uint8)
+    selected = np.isin(pieces, touching)
+    if level is not None and paper_ratio > 0:
+        selected |= object_insides(pieces, touching, selected, level, paper_ratio, window_px)
+    selected = selected.astype(np.uint8)
     # Padded by reflection, so a core running off the border stays whole at the border.
     pad = radius + 1
     padded = cv2.copyMakeBorder(selected, pad, pad, pad, pad, cv2.BORDER_REPLICATE)
@@ -188,6 +201,54 @@ def border_objects(ink: np.ndarray, stroke_widths: float, min_solidity: float, m
         if stats[label, cv2.CC_STAT_AREA] >= min_solidity * max(1.0, hull):
             objects |= core
     return cv2.dilate(objects.astype(np.uint8), disk(2)).astype(bool) & ink
+
+
+def enclosed_with_border(pieces: np.ndarray, labels: np.ndarray, selected: np.ndarray) -> np.ndarray:
+    """The paper that the pieces ``labels`` of ``pieces`` (a label image; ``selected``: where they
+    are) enclose when, on each side of the photo, the border between a piece's first and last
+    contact counts as a stroke.
+
+    A contact is a piece's pixel within two pixels of the side. The U of a block's outline that
+    runs off the photo encloses the block's inside; two feet standing on the bottom edge enclose
+    the paper between the legs. Whatever the pieces enclose on their own counts too.
+    """
+    rows, cols = pieces.shape
+    framed = np.zeros((rows + 4, cols + 4), np.uint8)  # an outer ring to flood from, an inner one to close
+    framed[2:-2, 2:-2] = selected
+    sides = ((pieces[:2].max(axis=0), framed[1, 2:-2]), (pieces[-2:].max(axis=0), framed[-2, 2:-2]),
+             (pieces[:, :2].max(axis=1), framed[2:-2, 1]), (pieces[:, -2:].max(axis=1), framed[2:-2, -2]))
+    for side, ring in sides:  # pieces[...].max(): a piece's label at the side (one per place is enough)
+        for label in labels:
+            at = np.flatnonzero(side == label)
+            if len(at):
+                ring[at[0] : at[-1] + 1] = 1
+    cv2.floodFill(framed, None, (0, 0), 2, flags=4)
+    return framed[2:-2, 2:-2] == 0
+
+
+def object_insides(pieces: np.ndarray, labels: np.ndarray, selected: np.ndarray, level: np.ndarray,
+                   ratio: float, reach_px: int) -> np.ndarray:
+    """The enclosures of :func:`enclosed_with_border` where the paper's estimate ``level`` (its
+    mean; the estimate is smooth) is below ``ratio`` times its mean on the paper around them
+    (within ``2 * reach_px`` of the enclosure, beyond the pieces' ink; ``reach_px``: the
+    estimate's window): an object's own inside, whose colour the estimate has taken for the
+    paper's. A shadow over a character dims the paper around it too, so it is not an object."""
+    enclosed = enclosed_with_border(pieces, labels, selected)
+    if not enclosed.any():
+        return enclosed
+    count, regions = cv2.connectedComponents(enclosed.view(np.uint8), connectivity=4)
+    sizes = np.bincount(regions.ravel(), minlength=count)
+    means = np.bincount(regions.ravel(), weights=level.ravel(), minlength=count) / np.maximum(sizes, 1)
+    # Only an enclosure darker than the page can be darker than the paper around it.
+    own = means < ratio * float(np.median(level[::4, ::4]))
+    own[0] = False
+    around = np.ones((4 * reach_px + 1, 4 * reach_px + 1), np.uint8)
+    for region in np.flatnonzero(own):
+        box = window_around(regions == region, 2 * reach_px)
+        inside = regions[box] == region
+        paper = cv2.dilate(inside.view(np.uint8), around).view(bool) & ~enclosed[box] & ~selected[box]
+        own[region] = paper.any() and means[region] < ratio * float(level[box][paper].mean())
+    return own[regions]
 
 
 def background_gaussian(strength: np.ndarray) -> tuple[float, float]:

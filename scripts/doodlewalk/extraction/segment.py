@@ -105,7 +105,8 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
                 f"no paper found: the photo is dark all over (median brightness {brightness} of 255); "
                 "photograph the drawing on light paper in good light"
             )
-        strength, paper = ink_strength_and_paper(work, max(3, round(settings.paper_window * long_side)))
+        window = max(3, round(settings.paper_window * long_side))
+        strength, paper = ink_strength_and_paper(work, window)
         strength = cv2.GaussianBlur(strength, (0, 0), 0.7)
         mean, sigma = background_gaussian(strength)
         high = mean + max(settings.ink_sigma_high * sigma, settings.ink_floor_high)
@@ -152,7 +153,8 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         surroundings = ink & table
         thinned: dict = {}  # the character's strokes are thinned once, for both border_objects and the bridges
         surroundings |= border_objects(ink & ~surroundings, settings.object_stroke_widths,
-                                       settings.object_min_solidity, settings.object_min_length, thinned)
+                                       settings.object_min_solidity, settings.object_min_length, thinned,
+                                       paper, settings.object_paper_ratio, window)
         surroundings |= border_bands(ink & ~surroundings, settings.border_band_fraction, canvas)
         ink &= ~surroundings
         stats["surroundings_fraction"] = round(float(np.count_nonzero(surroundings)) / ink.size, 5)

@@ -373,9 +373,9 @@ def test_a_character_standing_on_a_table_edge_is_cut_free_of_the_table(tmp_path)
 @pytest.mark.parametrize("shape", [
     "pencil",
     "eraser",
-    pytest.param("wide eraser", marks=pytest.mark.xfail(strict=True, reason=(
-        "known limit: an object wider than the paper's estimation window (3 % of the photo) dims "
-        "that estimate inside it, so only its outline is ink, and an outline is not a solid core"))),
+    # Wider than the paper's estimation window (3 % of the photo): the estimate takes the block's
+    # colour for the paper's, so only its outline is ink, and its inside is found by colour.
+    "wide eraser",
 ])
 def test_an_object_lying_on_the_page_and_running_off_it_is_not_the_character(tmp_path, shape):
     """Regression: a pencil or an eraser touching the character's foot and running off the photo
@@ -395,6 +395,30 @@ def test_an_object_lying_on_the_page_and_running_off_it_is_not_the_character(tmp
     mask = extract(save_jpeg(tmp_path, f"{shape.replace(' ', '_')}.jpg", page), SETTINGS)["mask"]
     assert iou(mask, truth) > 0.9
     assert np.count_nonzero(mask & (drawn > 0) & ~truth) < 0.05 * np.count_nonzero(drawn), "the object is not kept"
+
+
+def test_a_character_standing_on_the_photos_edge_is_not_an_object(tmp_path):
+    """The legs' outlines run off the bottom edge: with the border they enclose paper, whose
+    whiteness is the page's, so the character is not taken for a solid object lying there."""
+    page = paper(seed=14)
+    truth = draw_outline_person(page, (30, 30, 160))
+    page, truth = page[:500], truth[:500]  # the photo's bottom edge cuts the legs
+    mask = extract(save_jpeg(tmp_path, "standing_on_edge.jpg", page), SETTINGS)["mask"]
+    assert iou(mask, truth) > 0.9
+
+
+def test_a_character_standing_on_the_photos_edge_in_a_shadow_is_not_an_object(tmp_path):
+    """A shadow dims the paper inside the outlines as well as around them: the legs' enclosure with
+    the border is as white as the paper beside it, so it is not an object's own colour (compared
+    with the whole page's paper instead, the character was taken for an object and lost)."""
+    page = paper(seed=15)
+    truth = draw_outline_person(page, (30, 30, 160))
+    shade = np.ones(page.shape[:2], np.float32)
+    cv2.circle(shade, (380, 420), 260, 0.5, -1)
+    page = np.clip(page * cv2.GaussianBlur(shade, (0, 0), 25)[:, :, None], 0, 255).astype(np.uint8)
+    page, truth = page[:500], truth[:500]
+    mask = extract(save_jpeg(tmp_path, "standing_in_shadow.jpg", page), SETTINGS)["mask"]
+    assert iou(mask, truth) > 0.85
 
 
 def test_a_character_cut_off_by_the_photos_edge_keeps_its_cut_parts(tmp_path):
