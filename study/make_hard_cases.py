@@ -9,6 +9,10 @@ that real drawings showed the cut-out to get wrong.
 3. **Touching something at the border** (``touching``): the character stands on a table's edge, or
    a pencil or an eraser lying on the page touches it and runs off the photo's border. The object
    is not the character.
+4. **Touching something wide at the border** (``touching_wide``): a book, a wide eraser, a phone
+   or a box lying on the page, wider than the paper's estimation window, touches the character
+   and runs off the photo's border: the paper's estimate takes its colour for the paper's, so
+   only its edges look like ink.
 
 Four drawings of each kind, with their true silhouettes (the character alone) and limb tips,
 written like the study's corpus (see ``study/make_corpus.py``, whose drawing and photographing it
@@ -177,6 +181,10 @@ HARD_PLAN = [
     ("touching", "quadruped", "filled", "crayon", "brown", {"object": "table"}),
     ("touching", "stick_figure", "stick", "pencil", "graphite", {"object": "pencil"}),
     ("touching", "bird", "outline", "marker", "green", {"object": "eraser"}),
+    ("touching_wide", "person", "outline", "marker", "blue", {"object": "book"}),
+    ("touching_wide", "quadruped", "outline", "crayon", "brown", {"object": "wide_eraser"}),
+    ("touching_wide", "stick_figure", "stick", "marker", "black", {"object": "phone"}),
+    ("touching_wide", "blob_limbs", "outline", "marker", "red", {"object": "box"}),
 ]
 
 
@@ -207,7 +215,11 @@ def add_object(page, silhouette, rng, kind):
     ``table``: a wooden table top from just under the character's lowest point to the bottom
     border (the character stands on its edge); ``pencil``: a yellow pencil from the character's
     lowest point to the nearer side border; ``eraser``: a block from the lowest point to the
-    bottom border. The page is float RGB (modified in place); the silhouette stays the character's.
+    bottom border. Wider than the paper's estimation window: ``book``, a dark blue cover from the
+    lowest point to the bottom border, about half the page wide; ``wide_eraser``, a pink block a
+    fifth of the page wide; ``phone``, a black slab from the lowest point to the nearer side
+    border; ``box``, a cardboard box from the character's side to the side border beyond it. The
+    page is float RGB (modified in place); the silhouette stays the character's.
     """
     h, w = silhouette.shape
     x, y = _lowest_point(silhouette)
@@ -227,6 +239,30 @@ def add_object(page, silhouette, rng, kind):
     elif kind == "eraser":
         half = max(12, int(0.04 * min(h, w)))
         cv2.rectangle(page, (x - half, y - 2), (x + half, h + 10), (0.9, 0.45, 0.5), -1)
+    elif kind == "book":
+        half = int(0.22 * w)
+        left = int(np.clip(x - rng.uniform(0.3, 0.7) * 2 * half, -20, w - 2 * half))
+        cv2.rectangle(page, (left, y - 2), (left + 2 * half, h + 10), (0.16, 0.24, 0.52), -1)
+        cv2.line(page, (left + 12, y + 10), (left + 12, h + 10), (0.1, 0.15, 0.35), 4)  # its spine
+    elif kind == "wide_eraser":
+        half = int(0.1 * min(h, w))
+        cv2.rectangle(page, (x - half, y - 2), (x + half, h + 10), (0.92, 0.5, 0.56), -1)
+    elif kind == "phone":
+        direction = -1 if x > w / 2 else 1
+        far = -20 if direction < 0 else w + 20
+        tall = int(0.11 * h)
+        near = x + direction * 2
+        cv2.rectangle(page, (min(near, far), y - 2), (max(near, far), y - 2 + tall), (0.08, 0.08, 0.09), -1)
+    elif kind == "box":
+        ys, xs = np.nonzero(silhouette)
+        right = x < w / 2  # the box on the side with more room
+        side_x = int(xs.max()) if right else int(xs.min())
+        side_y = int(np.median(ys[xs == side_x]))
+        tall = int(0.3 * h)
+        top = int(np.clip(side_y - tall // 2, 0, h - tall))
+        near = side_x + (2 if right else -2)
+        far = w + 10 if right else -10
+        cv2.rectangle(page, (min(near, far), top), (max(near, far), top + tall), (0.62, 0.47, 0.3), -1)
     else:
         raise ValueError(f"unknown object {kind!r}")
     return page

@@ -459,10 +459,14 @@ HARD_CASES = REPO / "study" / "hard_cases"
 @pytest.mark.parametrize("name", [
     "h09_touching_person_marker", "h10_touching_quadruped_crayon",
     "h11_touching_stick_figure_pencil", "h12_touching_bird_marker",
+    "h13_touching_wide_person_marker", "h14_touching_wide_quadruped_crayon",
+    "h15_touching_wide_stick_figure_marker", "h16_touching_wide_blob_limbs_marker",
 ])
 def test_hard_cases_characters_touching_an_object_are_cut_without_it(name):
-    """Golden check on the hard cases' truth (study/hard_cases): the table, pencil or eraser the
-    character touches is not in its mask (before: the table took the person whole, IoU 0)."""
+    """Golden check on the hard cases' truth (study/hard_cases): the table, pencil, eraser, book,
+    phone or box the character touches is not in its mask (before: the table took the person
+    whole, IoU 0; the phone of h15, wider than the paper's estimation window, 2.4 times the
+    character's area, and the wide eraser of h14 13 % of it)."""
     truth = np.array(Image.open(HARD_CASES / "ground_truth" / f"{name}.png")) > 127
     mask = extract(HARD_CASES / "drawings" / f"{name}.jpg", SETTINGS, with_sprite=False)["mask"] > 0
     near_truth = cv2.dilate(truth.astype(np.uint8), np.ones((9, 9), np.uint8)) > 0

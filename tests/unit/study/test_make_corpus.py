@@ -136,7 +136,7 @@ HARD = REPO / "study" / "hard_cases"
 
 def test_the_hard_cases_are_four_of_each_kind_with_their_truth():
     index = list(csv.DictReader(open(HARD / "ground_truth" / "index.csv", newline="")))
-    assert [row["case"] for row in index] == ["near"] * 4 + ["faint"] * 4 + ["touching"] * 4
+    assert [row["case"] for row in index] == ["near"] * 4 + ["faint"] * 4 + ["touching"] * 4 + ["touching_wide"] * 4
     for row in index:
         photo = Image.open(HARD / "drawings" / f"{row['name']}.jpg")
         truth = cv2.imread(str(HARD / "ground_truth" / f"{row['name']}.png"), cv2.IMREAD_GRAYSCALE)
@@ -146,7 +146,7 @@ def test_the_hard_cases_are_four_of_each_kind_with_their_truth():
         assert meta["n_limb_tips"] == len(meta["limb_tips"]) >= 2
 
 
-@pytest.mark.parametrize("index", [1, 7, 10])  # one of each kind
+@pytest.mark.parametrize("index", [1, 7, 10, 15])  # one of each kind
 def test_the_hard_case_generator_gives_the_committed_truth(index):
     hard = study_generator("make_hard_cases")
     _, silhouette, meta = hard.make_hard_drawing(index, hard.mc.child_seed(2021, index, len(hard.HARD_PLAN)))
