@@ -12,10 +12,11 @@ full-resolution mask, sprite, both PNGs written), without the interpreter's
 start-up, which is measured separately (a fresh interpreter importing the
 stage) and reported once. ``--hard`` measures the extraction's hard cases instead
 (study/hard_cases: near-touching limbs, faint crayon on a dim page, a character touching an
-object at the border; see study/make_hard_cases.py), reported by kind.
+object at the border, or a wide one; see study/make_hard_cases.py), reported by kind.
 """
 
 import argparse
+import csv
 import os
 import statistics
 import subprocess
@@ -83,7 +84,9 @@ def main(argv: list[str]) -> int:
     if args.hard:
         args.truth, args.drawings = REPO / "study" / "hard_cases" / "ground_truth", REPO / "study" / "hard_cases" / "drawings"
         args.shared = Path("/nonexistent")
-        label = lambda name: name.split("_")[1]  # noqa: E731  h01_near_... -> near
+        with open(args.truth / "index.csv", newline="") as handle:
+            kinds = {row["name"]: row["case"] for row in csv.DictReader(handle)}
+        label = lambda name: kinds[Path(name).stem]  # noqa: E731  h13_touching_wide_... -> touching_wide
     settings = ExtractionSettings()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
