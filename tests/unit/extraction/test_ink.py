@@ -81,3 +81,31 @@ def test_only_an_enclosure_darker_than_the_paper_around_it_is_an_objects_inside(
     level[:, :] = 0.9
     level[:, :75] = 0.5  # a shadow over the block, the head and the paper around them
     assert not object_insides(pieces, labels, pieces > 0, level, 0.8, 3).any(), "a shadow is not an object"
+
+
+@hsettings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_enclosed_with_border_is_the_hole_filling_of_the_pieces_with_their_border_spans(seed):
+    """Against scipy's hole filling of the pieces drawn on a frame one pixel wider, where on each
+    side each piece's span between its first and last contact is set."""
+    from scipy.ndimage import binary_fill_holes
+
+    rng = np.random.default_rng(seed)
+    rows, cols = int(rng.integers(8, 40)), int(rng.integers(8, 40))
+    ink = np.zeros((rows, cols), np.uint8)
+    for _ in range(int(rng.integers(1, 6))):
+        (x0, x1), (y0, y1) = rng.integers(-5, cols + 5, 2), rng.integers(-5, rows + 5, 2)
+        cv2.line(ink, (int(x0), int(y0)), (int(x1), int(y1)), 1, int(rng.integers(1, 4)))
+    pieces, labels = _labelled(ink > 0)
+    chosen = labels[rng.random(len(labels)) < 0.7]
+    selected = np.isin(pieces, chosen)
+    framed = np.pad(selected, 1)
+    for side, line in ((pieces[:2].max(axis=0), framed[0, 1:-1]), (pieces[-2:].max(axis=0), framed[-1, 1:-1]),
+                       (pieces[:, :2].max(axis=1), framed[1:-1, 0]), (pieces[:, -2:].max(axis=1), framed[1:-1, -1])):
+        for label in chosen:
+            at = np.flatnonzero(side == label)
+            if len(at):
+                line[at[0] : at[-1] + 1] = True
+    # 4-connected paper, as the flood fill: the filling's structure is the cross.
+    expected = (binary_fill_holes(framed) & ~framed)[1:-1, 1:-1]
+    assert np.array_equal(enclosed_with_border(pieces, chosen, selected), expected)
