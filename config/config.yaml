@@ -49,8 +49,8 @@ extraction:
   # A pencil or eraser lying on the page and running off it: ink at the border
   # that is this many stroke half-widths thick, this solid, and reaches this far
   # (fraction of the shorter side) into the photo. Paper it encloses with the
-  # border where the paper's estimate dips below this fraction of its median is
-  # the object's own colour (a wide eraser).
+  # border where the paper's estimate dips below this fraction of the estimate
+  # on the paper around it is the object's own colour (a wide eraser).
   object_stroke_widths: 2.5
   object_min_solidity: 0.85
   object_min_length: 0.15

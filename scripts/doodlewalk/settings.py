@@ -65,9 +65,10 @@ class ExtractionSettings:
         object_min_length of the photo's shorter side into the photo from the
         border it crosses (a shoe cut off by the photo's edge does not).
     object_paper_ratio: paper that such ink encloses with the border, where the
-        paper's estimated whiteness is below this fraction of its median, is
-        the object's own colour (a block wider than paper_window, whose inside
-        the estimate takes for paper): it counts as the object's (0 turns this off).
+        paper's estimated whiteness is below this fraction of the estimate on
+        the paper around it, is the object's own colour (a block wider than
+        paper_window, whose inside the estimate takes for paper): it counts as
+        the object's (0 turns this off).
     join_fraction: pieces closer than this (fraction of the character's size)
         belong to one character.
     speck_fraction: pieces smaller than this fraction of the largest piece's

@@ -143,7 +143,7 @@ properties:
         type: number
         minimum: 0
         maximum: 1
-        description: Paper that such ink encloses with the border, where the paper's estimated whiteness is below this fraction of its median, is the object's own colour (a block wider than the paper's estimation window, whose inside the estimate takes for paper) and counts as the object's (0 turns this off).
+        description: Paper that such ink encloses with the border, where the paper's estimated whiteness is below this fraction of the estimate on the paper around it, is the object's own colour (a block wider than the paper's estimation window, whose inside the estimate takes for paper) and counts as the object's (0 turns this off).
         default: 0.8
       join_fraction:
         type: number
