@@ -58,10 +58,11 @@ importlib.import_module("nevergrad")  # before timing: its import is no part of 
 _FLOOR: dict = {}
 
 
-def record_share(plan, settings, genomes):
-    """Simulate one share untimed; return its steps per individual and (step, speeds) commands."""
+def record_share(plan, settings, genomes, lag_thresholds=None):
+    """Simulate one share untimed (with the generation's lag thresholds, if any); return its steps
+    per individual and (step, speeds) commands."""
     log: list = []
-    evaluation, _ = simulate(plan, genomes, settings, command_log=log)
+    evaluation, _ = simulate(plan, genomes, settings, command_log=log, lag_thresholds=lag_thresholds)
     return evaluation.steps.copy(), log
 
 
@@ -121,13 +122,24 @@ def main(argv):
           f"{POOL_FRACTION if args.pool_fraction is None else args.pool_fraction}; load average {os.getloadavg()[0]:.2f}")
 
     # 1. doodlewalk, keeping each generation's genomes and steps (cheap copies).
-    generations, steps_per_generation = [], []
+    generations, steps_per_generation, steps_all = [], [], []
     original = PopulationEvaluator.__call__
 
-    def keeping_call(self, genomes):
-        result = original(self, genomes)
-        generations.append(np.array(genomes, dtype=float))
-        steps_per_generation.append(result.steps.copy())
+    def keeping_call(self, genomes, lag_thresholds=None):
+        # Only the genomes this call simulates: a repeat of one already evaluated, or a copy
+        # within the generation, is looked up, so the floor must not step it either.
+        genomes = np.ascontiguousarray(genomes, dtype=float)
+        known = set(self._known)
+        result = original(self, genomes, lag_thresholds)
+        simulated, seen = [], set()
+        for r, row in enumerate(genomes):
+            key = row.tobytes()
+            if key not in known and key not in seen:
+                simulated.append(r)
+            seen.add(key)
+        generations.append((genomes[simulated].copy(), lag_thresholds))
+        steps_per_generation.append(result.steps[simulated].copy())
+        steps_all.append(result.steps.copy())  # repeats counted too: what a loop without the memo steps
         return result
 
     PopulationEvaluator.__call__ = keeping_call
@@ -138,15 +150,16 @@ def main(argv):
     steps = np.concatenate(steps_per_generation)
     full = args.generations * args.population * round(args.seconds * settings["physics"]["steps_per_second"])
     print(f"doodlewalk evolution: {evolution_times[0]:.2f} s; best {genome['best_fitness'].max():.3f} m; "
-          f"{steps.sum()} creature-steps of {full} ({steps.sum() / full:.0%}: the rest ended early); "
+          f"{steps.sum()} creature-steps simulated of {full} ({steps.sum() / full:.0%}: the rest ended early or "
+          f"repeated a genome already evaluated); "
           f"{evolution_times[0] / steps.sum() * 1e6 * args.threads:.2f} us per creature-step per core", flush=True)
 
     # 3. the floor (before the plain loop, so both timed parts run close together).
     shares: list[list] = [[] for _ in range(args.threads)]
-    for g, genomes in enumerate(generations):
+    for g, (genomes, thresholds) in enumerate(generations):
         for p, members in enumerate(balanced_split(steps_per_generation[g], args.threads)):
             if len(members):
-                recorded, log = record_share(plan, settings, genomes[members])
+                recorded, log = record_share(plan, settings, genomes[members], thresholds)
                 assert np.array_equal(recorded, steps_per_generation[g][members]), "not deterministic"
                 shares[p].append((recorded, log))
     _FLOOR.update(plan=plan, physics=settings["physics"], shares=shares)
@@ -178,7 +191,7 @@ def main(argv):
         results = [evaluate(plan, genomes[i:i + 1], settings) for i in range(len(genomes))]
         optimizer.tell(genomes, np.array([r.fitness[0] for r in results]))
         plain_steps += sum(int(r.steps[0]) for r in results)
-    scale = steps.sum() / max(plain_steps, 1) if plain_generations != args.generations else 1.0
+    scale = np.concatenate(steps_all).sum() / max(plain_steps, 1) if plain_generations != args.generations else 1.0
     t_plain = (time.perf_counter() - started) * scale
     print(f"plain loop: {t_plain:.2f} s" + (f" (scaled from {plain_generations} generations by creature-steps)"
                                              if plain_generations != args.generations else ""))
