@@ -199,6 +199,11 @@ def simulate(
     n_f = n_j + 1
     warm_steps = max(period_steps, int(round(float(physics["steps_per_second"]))))
     rhythm_total = np.zeros((n, 1 + 3 * n_f))
+    # The clock's inputs by an individual's step (its age), each from math.sin and math.cos of
+    # the phase 2 pi clock age dt: one table per call instead of per-step lists.
+    phases = [2.0 * math.pi * clock * a * dt for a in range(n_steps + 1)] if clock > 0 else []
+    clock_sin = np.array([math.sin(p) for p in phases])
+    clock_cos = np.array([math.cos(p) for p in phases])
 
     # State of the individuals being stepped (rows follow `ids`; `age` is each one's step).
     # The network's inputs are computed in place, in their columns of `inputs` (features,
@@ -233,8 +238,11 @@ def simulate(
             recording["positions"][k // record_every, ids] = _body_positions(builts, ids, n_b)
 
     def flat_lists():
+        """The batch's worlds, bodies, roots, joints and posture parts' bodies, in row order
+        (bodies, joints and posture bodies row by row), for the per-step maps."""
         return ([builts[i].world for i in ids], [b for i in ids for b in builts[i].bodies],
-                [builts[i].bodies[root] for i in ids], [j for i in ids for j in builts[i].joints])
+                [builts[i].bodies[root] for i in ids], [j for i in ids for j in builts[i].joints],
+                [builts[i].bodies[p] for i in ids for p in posture_parts])
 
     def buffers(m):
         return (np.empty((m, n_b)), np.empty((m, n_j + 1)), np.empty((m, n_j)), np.empty((m, n_j), dtype=bool),
@@ -263,7 +271,7 @@ def simulate(
         np.subtract(root_y, y0, out=inputs[:, c_rise])
         return angles, root_x, root_y
 
-    worlds, bodies, roots, joints = flat_lists()
+    worlds, bodies, roots, joints, posture_bodies = flat_lists()
     m = 0
     turn, absolute, shifted, pos, neg, down, up, speed2 = buffers(m)
     pending = n > 0
@@ -330,11 +338,11 @@ def simulate(
             # `turn` is now |omega| * dt * half length per part (angles are exact symplectic Euler).
             if aligned:
                 if k % check_every == 0:
-                    fast |= _max_body_speed(builts, ids, turn, dt) > max_tip_step
+                    fast |= _max_body_speed(bodies, turn, dt) > max_tip_step
             else:
                 full = np.flatnonzero(age % check_every == 0)
                 if len(full):
-                    fast[full] |= _max_body_speed(builts, ids[full], turn[full], dt) > max_tip_step
+                    fast[full] |= _max_body_speed(_rows_of(bodies, full, n_b), turn[full], dt) > max_tip_step
             flipped = np.abs(features[:, n_j]) > flip_limit
             high = inputs[:, c_rise] > max_rise
             jittery = changes.max(axis=1) > max_changes if n_j else np.zeros(m, dtype=bool)
@@ -344,7 +352,8 @@ def simulate(
                 rows = np.arange(m) if aligned and k % touch_every == 0 else (
                     np.zeros(0, int) if aligned else np.flatnonzero(age % touch_every == 0))
                 if len(rows):
-                    vectors = [BODY_POSITION(builts[i].bodies[p]) for i in ids[rows] for p in posture_parts]
+                    chosen = posture_bodies if len(rows) == m else _rows_of(posture_bodies, rows, len(posture_parts))
+                    vectors = list(map(BODY_POSITION, chosen))
                     heights = np.fromiter(map(VEC_Y, vectors), float, len(vectors)).reshape(len(rows), -1)
                     n_t = len(touch_parts)
                     if n_t:
@@ -413,7 +422,7 @@ def simulate(
                                       changes, deviation, rhythm, history, w1, w2, inputs, hidden, motor_out))
                 all_scored = bool(scored.all())
                 m = len(ids)
-                worlds, bodies, roots, joints = flat_lists()
+                worlds, bodies, roots, joints, posture_bodies = flat_lists()
                 turn, absolute, shifted, pos, neg, down, up, speed2 = buffers(m)
 
         if pending and m < pool_size:
@@ -456,7 +465,7 @@ def simulate(
                 hidden = np.concatenate([hidden, np.ones((c, hidden.shape[1]))])
                 motor_out = np.concatenate([motor_out, np.zeros((c, motor_out.shape[1]))])
                 m = len(ids)
-                worlds, bodies, roots, joints = flat_lists()
+                worlds, bodies, roots, joints, posture_bodies = flat_lists()
                 turn, absolute, shifted, pos, neg, down, up, speed2 = buffers(m)
                 if k == 0:
                     record(0)
@@ -473,9 +482,8 @@ def simulate(
         control = None if control_every == 1 else (age % control_every == 0)
         if control is None or control.any():
             if clock > 0:
-                phases = [2.0 * math.pi * clock * int(a) * dt for a in age]
-                inputs[:, n_j + 5] = [math.sin(p) for p in phases]
-                inputs[:, n_j + 6] = [math.cos(p) for p in phases]
+                np.take(clock_sin, age, out=inputs[:, n_j + 5])
+                np.take(clock_cos, age, out=inputs[:, n_j + 6])
             np.tanh(np.matmul(inputs[:, None, :], w1)[:, 0], out=hidden[:, :-1])
             out = np.tanh(np.matmul(hidden[:, None, :], w2)[:, 0])
             if angle_control:
@@ -556,17 +564,23 @@ def _body_positions(builts: list[Built], members, n_b: int) -> np.ndarray:
     return np.stack([x, y], axis=1).reshape(len(members), n_b, 2)
 
 
-def _max_body_speed(builts: list[Built], members, tip_turn: np.ndarray, dt: float) -> np.ndarray:
-    """Per listed individual, the largest over its parts of (|v| * dt + ``tip_turn``) (m per step).
+def _rows_of(flat: list, rows: np.ndarray, per_row: int) -> list:
+    """The items of ``rows`` from a list laid out row by row, ``per_row`` items a row."""
+    picks = (np.asarray(rows)[:, None] * per_row + np.arange(per_row)).ravel().tolist()
+    return list(map(flat.__getitem__, picks))
 
-    ``tip_turn`` (len(members), B) is each part's |omega| * dt * half its length, so the result
-    is its fastest point's speed times dt (``|v| + |omega| * length / 2``, see ``speed``).
+
+def _max_body_speed(bodies: list, tip_turn: np.ndarray, dt: float) -> np.ndarray:
+    """Per individual, the largest over its parts of (|v| * dt + ``tip_turn``) (m per step).
+
+    ``bodies`` are the individuals' bodies row by row, ``tip_turn`` (individuals, B) each part's
+    |omega| * dt * half its length, so the result is its fastest point's speed times dt
+    (``|v| + |omega| * length / 2``, see ``speed``).
     """
-    members = list(members)
-    vectors = [BODY_VELOCITY(b) for i in members for b in builts[i].bodies]
+    vectors = list(map(BODY_VELOCITY, bodies))
     x = np.fromiter(map(VEC_X, vectors), float, len(vectors))
     y = np.fromiter(map(VEC_Y, vectors), float, len(vectors))
-    return (np.hypot(x, y).reshape(len(members), -1) * dt + tip_turn).max(axis=1)
+    return (np.hypot(x, y).reshape(len(tip_turn), -1) * dt + tip_turn).max(axis=1)
 
 
 def evaluate(plan: Plan, genomes: np.ndarray, settings: Mapping[str, Any] | None = None,
