@@ -1,0 +1,26 @@
+"""The benchmarks that the measurements quote still run: a tiny setting of each, end to end."""
+
+import os
+import subprocess
+import sys
+
+from support import REPO
+
+
+def run_benchmark(script: str, *args: str) -> str:
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(REPO / "scripts"), str(REPO / "tests")]))
+    completed = subprocess.run([sys.executable, str(REPO / "tests" / "benchmarks" / script), *args], cwd=REPO,
+                               env=env, capture_output=True, text=True, timeout=600)
+    assert completed.returncode == 0, completed.stderr[-3000:]
+    return completed.stdout
+
+
+def test_bench_evolution_runs_and_its_floor_steps_what_the_evolution_simulated():
+    # Regression: the evaluator gained a lag-thresholds argument and the benchmark's wrapper of it
+    # did not, so every run stopped with a TypeError before timing anything.
+    out = run_benchmark("bench_evolution.py", "--generations", "3", "--population", "12", "--seconds", "1",
+                        "--threads", "1", "--repeats", "1", "--plain-generations", "1")
+    # The floor replays each generation's simulated genomes and asserts their step counts match.
+    assert "creature-steps simulated of 2160" in out  # 3 x 12 x 60 steps
+    ratio = [line for line in out.splitlines() if line.startswith("evolution / floor = ")]
+    assert len(ratio) == 1 and float(ratio[0].split("=")[1].split()[0]) > 0
