@@ -1,6 +1,6 @@
 """Thinning piece by piece against thinning the whole mask, on the ink the extraction thins.
 
-Run: ``PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_thinning.py [--repeats 3]``.
+Run: ``PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_thinning.py [--repeats 3] [--photos N]``.
 
 The extraction thins its ink twice per photo (the typical stroke width, and the stroke ends
 whose gaps it bridges; the second time the character's pieces come from a memo of the first). For every corpus photo (study/drawings), hard case (study/hard_cases)
@@ -48,17 +48,18 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--shared", type=Path, default=REPO.parent / "shared" / "drawings")
+    parser.add_argument("--photos", type=int, default=None, help="only the first N photos (default: all)")
     args = parser.parse_args(argv)
     masks: list[np.ndarray] = []
 
-    def recording(mask: np.ndarray) -> np.ndarray:
+    def recording(mask: np.ndarray, memo: dict | None = None) -> np.ndarray:
         masks.append(mask.copy())
-        return thin(mask)
+        return thin(mask, memo)
 
     ink.thin = gaps.thin = recording
     settings = ExtractionSettings()
     extraction_seconds = 0.0
-    found = photos(args.shared)
+    found = photos(args.shared)[:args.photos]
     for photo in found:
         started = time.perf_counter()
         try:

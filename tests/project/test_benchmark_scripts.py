@@ -24,3 +24,10 @@ def test_bench_evolution_runs_and_its_floor_steps_what_the_evolution_simulated()
     assert "creature-steps simulated of 2160" in out  # 3 x 12 x 60 steps
     ratio = [line for line in out.splitlines() if line.startswith("evolution / floor = ")]
     assert len(ratio) == 1 and float(ratio[0].split("=")[1].split()[0]) > 0
+
+
+def test_bench_thinning_runs_and_both_thinnings_agree():
+    # Regression: thin() gained a memo argument that the extraction passes on, and the
+    # benchmark's recording stand-in for it took only the mask (a TypeError on the first photo).
+    out = run_benchmark("bench_thinning.py", "--repeats", "1", "--photos", "2")
+    assert "2 photos," in out and "the same pixels both ways" in out
