@@ -121,32 +121,28 @@ def main(argv):
           f"optimizer {args.optimizer}, {args.threads} processes, pool fraction "
           f"{POOL_FRACTION if args.pool_fraction is None else args.pool_fraction}; load average {os.getloadavg()[0]:.2f}")
 
-    # 1. doodlewalk, keeping each generation's genomes and steps (cheap copies).
+    # 1. doodlewalk, keeping each generation's simulated genomes and steps (cheap copies). The
+    # evaluator looks repeated genomes up instead of simulating them, so the floor takes what its
+    # `_simulate` was given, and the plain loop (which has no memo) is scaled by every genome's steps.
     generations, steps_per_generation, steps_all = [], [], []
-    original = PopulationEvaluator.__call__
+    original_call, original_simulate = PopulationEvaluator.__call__, PopulationEvaluator._simulate
 
-    def keeping_call(self, genomes, lag_thresholds=None):
-        # Only the genomes this call simulates: a repeat of one already evaluated, or a copy
-        # within the generation, is looked up, so the floor must not step it either.
-        genomes = np.ascontiguousarray(genomes, dtype=float)
-        known = set(self._known)
-        result = original(self, genomes, lag_thresholds)
-        simulated, seen = [], set()
-        for r, row in enumerate(genomes):
-            key = row.tobytes()
-            if key not in known and key not in seen:
-                simulated.append(r)
-            seen.add(key)
-        generations.append((genomes[simulated].copy(), lag_thresholds))
-        steps_per_generation.append(result.steps[simulated].copy())
-        steps_all.append(result.steps.copy())  # repeats counted too: what a loop without the memo steps
+    def keeping_simulate(self, genomes, lag_thresholds):
+        result = original_simulate(self, genomes, lag_thresholds)
+        generations.append((np.array(genomes, dtype=float), lag_thresholds))
+        steps_per_generation.append(result.steps.copy())
         return result
 
-    PopulationEvaluator.__call__ = keeping_call
+    def keeping_call(self, genomes, lag_thresholds=None):
+        result = original_call(self, genomes, lag_thresholds)
+        steps_all.append(result.steps.copy())
+        return result
+
+    PopulationEvaluator.__call__, PopulationEvaluator._simulate = keeping_call, keeping_simulate
     started = time.perf_counter()
     genome = evolve(skeleton, settings, args.seed, args.threads, pool_fraction=args.pool_fraction)
     evolution_times = [time.perf_counter() - started]
-    PopulationEvaluator.__call__ = original
+    PopulationEvaluator.__call__, PopulationEvaluator._simulate = original_call, original_simulate
     steps = np.concatenate(steps_per_generation)
     full = args.generations * args.population * round(args.seconds * settings["physics"]["steps_per_second"])
     print(f"doodlewalk evolution: {evolution_times[0]:.2f} s; best {genome['best_fitness'].max():.3f} m; "
