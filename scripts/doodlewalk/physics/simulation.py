@@ -566,7 +566,7 @@ def _body_positions(builts: list[Built], members, n_b: int) -> np.ndarray:
 
 def _rows_of(flat: list, rows: np.ndarray, per_row: int) -> list:
     """The items of ``rows`` from a list laid out row by row, ``per_row`` items a row."""
-    picks = (np.asarray(rows)[:, None] * per_row + np.arange(per_row)).ravel().tolist()
+    picks = (rows[:, None] * per_row + np.arange(per_row)).ravel().tolist()
     return list(map(flat.__getitem__, picks))
 
 
