@@ -1,6 +1,7 @@
 """Benchmark of the skeletonization stage: limb-tip counts and speed.
 
 Usage: PYTHONPATH=scripts .venv/bin/python tests/benchmarks/bench_skeleton.py [GROUND_TRUTH_DIR] [--results DIR]
+[--hard] [--set KEY=VALUE ...]
 
 For every generated study drawing (``study/ground_truth/<name>.png`` with its
 ``<name>.json`` giving ``n_limb_tips``) it reads the mask PNG, skeletonizes it
@@ -11,7 +12,10 @@ in ms including reading the PNG) and a summary (fraction within one,
 violations, mean and max time), once for the ground-truth silhouettes and once
 for the masks the pipeline extracted from the photos
 (``<results>/<name>/mask.png``, when present; ``--results`` defaults to the
-repository's ``results/``), then times a 4032x3024 mask (a
+repository's ``results/``); with ``--hard`` also for the extraction's hard cases
+(study/hard_cases/ground_truth, and their pipeline masks in the same results folder). ``--set
+KEY=VALUE`` changes a skeleton setting (``SkeletonSettings``, e.g. ``--set spur_ratio=0.55``) for
+every table. Then it times a 4032x3024 mask (a
 ground-truth mask, or a synthetic stick figure when there is none, upscaled
 and written to a temporary PNG). Times are also given as a ratio to reading
 the PNG alone, the baseline measured in the same run. Not a test: it asserts
@@ -20,6 +24,7 @@ nothing.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 import tempfile
@@ -97,25 +102,53 @@ def table(title: str, items: list[tuple[str, Path, int]]) -> None:
           f"time mean {np.mean(times):.1f} ms, max {np.max(times):.1f} ms (target <= 300 ms)")
 
 
+def with_overrides(overrides: list[str]) -> SkeletonSettings:
+    """The default skeleton settings with ``KEY=VALUE`` overrides (values read as numbers)."""
+    fields = {f.name: f.type for f in dataclasses.fields(SkeletonSettings)}
+    changes = {}
+    for item in overrides:
+        key, _, value = item.partition("=")
+        if key not in fields or not value:
+            raise SystemExit(f"--set {item!r}: expected KEY=VALUE with KEY one of {', '.join(sorted(fields))}")
+        changes[key] = (int if fields[key] in (int, "int") else float)(value)
+    return dataclasses.replace(SkeletonSettings(), **changes)
+
+
+def truth_tables(folder: Path, results: Path, label: str) -> None:
+    """The tables of one ground-truth folder: its true silhouettes, then the pipeline's masks of the same drawings."""
+    items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
+    if not items:
+        print(f"(no ground truth in {folder})")
+        return
+    truth = {p.stem: int(json.loads(p.with_suffix(".json").read_text())["n_limb_tips"]) for p in items}
+    table(f"{label}: ground-truth silhouettes ({folder}/<name>.png)", [(p.stem, p, truth[p.stem]) for p in items])
+    piped = [(n, results / n / "mask.png", t) for n, t in truth.items() if (results / n / "mask.png").exists()]
+    if piped:
+        table(f"{label}: masks the pipeline extracted from the photos ({results}/<name>/mask.png)", piped)
+
+
 def main(argv: list[str]) -> int:
     import argparse
 
+    global SETTINGS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("ground_truth", nargs="?", type=Path, default=REPO / "study" / "ground_truth")
     parser.add_argument("--results", type=Path, default=REPO / "results",
                         help="folder with the pipeline's <name>/mask.png (default: results/)")
+    parser.add_argument("--hard", action="store_true",
+                        help="also the extraction's hard cases (study/hard_cases/ground_truth)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a skeleton setting for every table (SkeletonSettings field)")
     args = parser.parse_args(argv)
+    SETTINGS = with_overrides(args.set)
+    if args.set:
+        print("settings changed:", ", ".join(args.set))
     folder, results = args.ground_truth, args.results
     items = sorted(p for p in folder.glob("*.png") if p.with_suffix(".json").exists()) if folder.is_dir() else []
     skeletonize(stick_figure(), SETTINGS, "warm-up")  # imports, caches
-    truth = {p.stem: int(json.loads(p.with_suffix(".json").read_text())["n_limb_tips"]) for p in items}
-    if items:
-        table("ground-truth silhouettes (study/ground_truth/<name>.png)", [(p.stem, p, truth[p.stem]) for p in items])
-        piped = [(n, results / n / "mask.png", t) for n, t in truth.items() if (results / n / "mask.png").exists()]
-        if piped:
-            table(f"masks the pipeline extracted from the photos ({results}/<name>/mask.png)", piped)
-    else:
-        print(f"(no ground truth in {folder})")
+    truth_tables(folder, results, "corpus")
+    if args.hard:
+        truth_tables(REPO / "study" / "hard_cases" / "ground_truth", results, "hard cases")
 
     source = items[0] if items else None
     mask = mask_png.read(source) if source else stick_figure()
