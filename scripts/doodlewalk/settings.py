@@ -47,6 +47,13 @@ class ExtractionSettings:
     end_gap_fraction: widest gap between two stroke ends that point at each
         other (a circle not quite closed) that is bridged, as a fraction of the
         character's larger side.
+    end_closure_reach: an outline's gap lies at a stroke's end: a space the
+        gap closing encloses (at a scale of g px, gaps up to 2 g) is the
+        character's inside when it is still enclosed with the strokes fattened
+        only within this many times g (plus the stroke's radius) of a stroke
+        end, or when it is not the paper's colour. Otherwise it is paper that
+        limbs' sides enclose (a spider's knee by the next leg) and stays
+        outside. 0 turns the rule off.
     edge_margin_px: the silhouette is grown by this many full-resolution
         pixels, so a stroke's soft edge stays in the sprite.
     border_band_fraction: ink lying mostly within this fraction of the shorter
@@ -108,6 +115,7 @@ class ExtractionSettings:
     stroke_close_fraction: float = 0.003
     gap_fraction: float = 0.06
     end_gap_fraction: float = 0.15
+    end_closure_reach: float = 1.5
     edge_margin_px: int = 2
     border_band_fraction: float = 0.08
     off_paper_ratio: float = 0.35

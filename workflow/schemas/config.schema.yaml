@@ -97,6 +97,18 @@ properties:
         maximum: 0.5
         description: Widest gap between two stroke ends that point at each other (a circle not quite closed) that is bridged, as a fraction of the character's larger side.
         default: 0.15
+      end_closure_reach:
+        type: number
+        minimum: 0
+        maximum: 10
+        description: >
+          An outline's gap lies at a stroke's end. A space the gap closing encloses (at a
+          scale of g pixels, gaps up to 2 g) is the character's inside when it is still
+          enclosed with the strokes fattened only within this many times g (plus the
+          stroke's radius) of a stroke end, or when it is not the paper's colour; otherwise
+          it is paper that limbs' sides enclose (a spider's knee by the next leg) and stays
+          outside. 0 turns the rule off.
+        default: 1.5
       edge_margin_px:
         type: integer
         minimum: 0

@@ -1,6 +1,8 @@
 """Closing a drawing's strokes: broken strokes joined, facing stroke ends bridged, outlines filled."""
 
 from dataclasses import dataclass
+from functools import cached_property
+from typing import Callable
 
 import cv2
 import numpy as np
@@ -167,7 +169,96 @@ def dilate_without(ink: np.ndarray, fat: np.ndarray, left_out: np.ndarray, radiu
     return result
 
 
-def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = None) -> np.ndarray:
+class SideClosures:
+    """What :func:`enclosed_insides` needs to leave out paper that limbs' sides enclose, for one ink
+    image at every scale, each part found when first needed (most photos have no inside in
+    question): ``ends``, its strokes' end points (row, column) from ``find_ends`` with the
+    stroke's radius at each, and ``outside``, the paper the ink does not truly enclose; ``reach``,
+    how far from an end, in multiples of the gap scale, a closed gap still counts as at that end;
+    ``paper_sigmas``, each pixel's ink strength in standard deviations of the paper's (the
+    background Gaussian) above its mean.
+    """
+
+    def __init__(self, ink: np.ndarray, find_ends: Callable[[], np.ndarray], reach: float,
+                 paper_sigmas: np.ndarray):
+        self.ink, self._find_ends, self.reach, self.paper_sigmas = ink, find_ends, reach, paper_sigmas
+
+    @cached_property
+    def outside(self) -> np.ndarray:
+        return ~fill_holes(self.ink)
+
+    @cached_property
+    def ends(self) -> tuple[np.ndarray, np.ndarray]:
+        points = np.asarray(self._find_ends(), dtype=np.intp).reshape(-1, 2)
+        depth = cv2.distanceTransform(self.ink.view(np.uint8), cv2.DIST_L2, 3)
+        return points, (depth[points[:, 0], points[:, 1]] if len(points) else np.zeros(0))
+
+
+# A space counts as paper where three quarters of its pixels lie within one standard deviation
+# of the paper: the paper between limbs lies there (its 75th percentile at -0.6 to 0.3), a pale
+# crayon fill does not (a neck or an ankle coloured in skin crayon: 2.4 and above).
+PAPER_QUANTILE = 75
+PAPER_SIGMAS = 1.0
+# The paper between limbs is a small part of a character (the webs left out in the corpus and the
+# hard cases: 0.006 to 0.09 of the filled shape); a body's inside is a large one (a body whose
+# outline an eraser lying across its foot broke wide open: 0.59).
+MAX_WEB_SHARE = 0.15
+
+
+def paper_between_sides(ink: np.ndarray, gap_px: int, fat: np.ndarray, filled: np.ndarray, labels: np.ndarray,
+                        stats: np.ndarray, origin: tuple[int, int], keep: np.ndarray,
+                        closures: SideClosures) -> np.ndarray:
+    """Which of :func:`enclosed_insides`' kept insides (``labels``, with their ``stats``, in a box
+    at ``origin`` of the image, found at scale ``gap_px`` in ``fat``, the ink it fattened, and
+    ``filled``, that with its holes filled) are paper that limbs' sides enclose: a boolean per label.
+
+    A child's outline not quite closed leaves its gap at a stroke's end: two ends facing, or an
+    end short of another stroke's side. Limbs that nearly touch (a spider's knee by the next leg,
+    a hand by the head) close a space between two strokes' sides. An inside the strokes do not
+    truly enclose is kept when it is still enclosed, for at least half its area, with the
+    fattening done only within ``reach`` x ``gap_px`` (plus the stroke's radius) of a stroke end
+    (enclosed over the whole image: a body that opens only into its arm's inside, itself closed,
+    is enclosed), or when it is not the paper's colour (a pale crayon fill, whose faint strokes
+    break anywhere), or when it is more than ``MAX_WEB_SHARE`` of the filled shape around it (a
+    body whose outline an object lying on it broke wide open); otherwise it is the paper between
+    limbs and stays outside.
+    """
+    dropped = np.zeros(len(keep), dtype=bool)
+    oy, ox = origin
+    at_ends = shapes = None
+    for label in np.flatnonzero(keep):
+        x, y, width, height = stats[label, :4]
+        box = (slice(oy + y, oy + y + height), slice(ox + x, ox + x + width))
+        inside = labels[y : y + height, x : x + width] == label
+        if not closures.outside[box][inside].any():
+            continue  # the strokes truly enclose it
+        if at_ends is None:
+            points, radii = closures.ends
+            discs = np.zeros(ink.shape, np.uint8)
+            for (row, col), radius in zip(points, closures.reach * gap_px + radii + 1):
+                cv2.circle(discs, (int(col), int(row)), int(round(radius)), 1, -1)
+            at_ends = fill_holes(ink | (fat & discs.view(bool)))
+        if np.count_nonzero(at_ends[box] & inside) >= 0.5 * np.count_nonzero(inside):
+            continue
+        if np.percentile(closures.paper_sigmas[box][inside], PAPER_QUANTILE) > PAPER_SIGMAS:
+            continue
+        if shapes is None:
+            count, shapes = cv2.connectedComponents(filled.view(np.uint8), connectivity=8)
+            shape_area = np.bincount(shapes.ravel(), minlength=count)
+        row, col = np.argwhere(inside)[0]
+        # the space itself: the inside grown back by the scale to the strokes
+        grown = cv2.dilate(np.pad(inside, gap_px).view(np.uint8), disk(gap_px)).view(bool)
+        rows = slice(max(oy + y - gap_px, 0), oy + y + height + gap_px)
+        cols = slice(max(ox + x - gap_px, 0), ox + x + width + gap_px)
+        top, left = rows.start - (oy + y - gap_px), cols.start - (ox + x - gap_px)
+        grown = grown[top : top + ink[rows, cols].shape[0], left : left + ink[rows, cols].shape[1]]
+        space = np.count_nonzero(grown & ~ink[rows, cols])
+        dropped[label] = space <= MAX_WEB_SHARE * shape_area[shapes[oy + y + row, ox + x + col]]
+    return dropped
+
+
+def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = None,
+                     closures: SideClosures | None = None) -> np.ndarray:
     """The insides that strokes enclose when every gap up to ``2 * gap_px`` is closed.
 
     The strokes are fattened by ``gap_px`` (a disk), which closes such gaps;
@@ -197,10 +288,13 @@ def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = No
     if box is None:
         return result
     inside = insides[box]
-    count, labels = cv2.connectedComponents(inside.view(np.uint8), connectivity=4)
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(inside.view(np.uint8), connectivity=4)
     radius = cv2.distanceTransform(insides.view(np.uint8), cv2.DIST_L2, 3)[box]
     keep = np.bincount(labels[radius >= gap_px], minlength=count) > 0  # somewhere at least gap_px wide
     keep[0] = False
+    if closures is not None and keep.any():
+        keep &= ~paper_between_sides(ink, gap_px, fat, filled, labels, stats, (box[0].start, box[1].start), keep,
+                                     closures)
     if not keep.any():
         return result
     kept = np.zeros_like(ink, dtype=bool)
@@ -210,20 +304,33 @@ def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = No
     return result
 
 
-def fill_enclosed(ink: np.ndarray, gap_px: int) -> np.ndarray:
+def fill_enclosed(ink: np.ndarray, gap_px: int, paper_sigmas: np.ndarray | None = None,
+                  end_reach: float = 0.0, find_ends: Callable[[], np.ndarray] | None = None) -> np.ndarray:
     """Ink plus the paper its outlines enclose, tolerating gaps up to ``2 * gap_px`` wide.
 
     Gaps are closed at growing scales (1, 2, 3, 4, 6, 9, ... pixels up to ``gap_px``,
     see :func:`enclosed_insides`), so a small head with a small gap and a big
     body with a big gap are both filled, each judged against its own size.
     The space between two legs stays outside unless the legs truly enclose it.
+    Given ``paper_sigmas`` (each pixel's ink strength in the paper's standard deviations above
+    its mean) and ``end_reach`` > 0, a space closed only where strokes' sides nearly touch, the
+    paper's colour, stays outside too (:func:`paper_between_sides`). ``find_ends``: gives the
+    strokes' end points (row, column in ``ink``) when the caller has them (default: ``ink``'s own,
+    :func:`stroke_ends`); called only if an inside is in question.
     """
     pad = 2 * gap_px + 2
     padded = cv2.copyMakeBorder(ink.astype(np.uint8), pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0) > 0
     solid = padded.copy()
     pieces = ink_pieces(padded)  # the same at every scale
+    closures = None
+    if paper_sigmas is not None and end_reach > 0 and gap_px > 0:
+        sigmas = cv2.copyMakeBorder(paper_sigmas.astype(np.float32), pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0)
+        if find_ends is None:
+            closures = SideClosures(padded, lambda: stroke_ends(padded)[1], end_reach, sigmas)
+        else:
+            closures = SideClosures(padded, lambda: np.asarray(find_ends()).reshape(-1, 2) + pad, end_reach, sigmas)
     scale = 1.0
     while round(scale) <= gap_px:
-        solid |= enclosed_insides(padded, round(scale), pieces)
+        solid |= enclosed_insides(padded, round(scale), pieces, closures)
         scale = max(scale * 1.5, round(scale) + 1)
     return fill_holes(solid)[pad:-pad, pad:-pad]

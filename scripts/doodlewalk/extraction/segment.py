@@ -4,7 +4,13 @@ import cv2
 import numpy as np
 
 from doodlewalk.extraction.candidates import group_pieces, label_pieces, score_candidates
-from doodlewalk.extraction.gaps import bridge_facing_ends, close_strokes, drop_open_bridges, fill_enclosed
+from doodlewalk.extraction.gaps import (
+    bridge_facing_ends,
+    close_strokes,
+    drop_open_bridges,
+    fill_enclosed,
+    stroke_ends,
+)
 from doodlewalk.extraction.ink import (
     background_gaussian,
     border_bands,
@@ -181,7 +187,13 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         silhouette = rough.copy()
         gap = max(1, round(settings.gap_fraction * size / 2))
         # A bridge longer than the gaps the fill closes anyway must close an outline.
-        silhouette[region] = drop_open_bridges(fill_enclosed(bridged, gap), bridged & ~ink[region], ink[region], 2 * gap)
+        # The paper between limbs whose sides nearly touch stays outside: the strength in the
+        # paper's own standard deviations tells paper from a pale fill. The stroke ends are those
+        # drawn (thinned already, for the bridges): a gap a bridge closed lay at two ends.
+        paper_sigmas = (strength[region] - mean) / max(sigma, 1e-6)
+        filled = fill_enclosed(bridged, gap, paper_sigmas, settings.end_closure_reach,
+                               lambda: stroke_ends(ink[region], thinned)[1])
+        silhouette[region] = drop_open_bridges(filled, bridged & ~ink[region], ink[region], 2 * gap)
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
     pieces = label_pieces(silhouette)
