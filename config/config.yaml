@@ -38,8 +38,9 @@ extraction:
   end_gap_fraction: 0.15
   # A gap closed only where limbs' sides nearly touch (not within this many
   # times the gap's scale of a stroke end) encloses paper, not an inside,
-  # unless that space is coloured (0: off).
-  end_closure_reach: 1.5
+  # unless that space is coloured. 0: off (1.5 cuts the webs between a
+  # spider's legs, but the freed legs cost one corpus spider its walk).
+  end_closure_reach: 0
   # Grow the silhouette by this many pixels so a stroke's soft edge stays in.
   edge_margin_px: 2
   # Ink along the photo's border (a table, the paper's edge, a shadow's rim)

@@ -53,7 +53,9 @@ class ExtractionSettings:
         only within this many times g (plus the stroke's radius) of a stroke
         end, or when it is not the paper's colour. Otherwise it is paper that
         limbs' sides enclose (a spider's knee by the next leg) and stays
-        outside. 0 turns the rule off.
+        outside. 0 (the default) turns the rule off: at 1.5 the masks come
+        closer to the truth, but an eight-legged spider whose legs it frees no
+        longer evolves a periodic gait (study/MEASUREMENTS.md).
     edge_margin_px: the silhouette is grown by this many full-resolution
         pixels, so a stroke's soft edge stays in the sprite.
     border_band_fraction: ink lying mostly within this fraction of the shorter
@@ -115,7 +117,7 @@ class ExtractionSettings:
     stroke_close_fraction: float = 0.003
     gap_fraction: float = 0.06
     end_gap_fraction: float = 0.15
-    end_closure_reach: float = 1.5
+    end_closure_reach: float = 0.0
     edge_margin_px: int = 2
     border_band_fraction: float = 0.08
     off_paper_ratio: float = 0.35

@@ -107,8 +107,10 @@ properties:
           enclosed with the strokes fattened only within this many times g (plus the
           stroke's radius) of a stroke end, or when it is not the paper's colour; otherwise
           it is paper that limbs' sides enclose (a spider's knee by the next leg) and stays
-          outside. 0 turns the rule off.
-        default: 1.5
+          outside. 0 (the default) turns the rule off: at 1.5 the masks come closer to the
+          truth, but an eight-legged spider whose legs it frees no longer evolves a periodic
+          gait (study/MEASUREMENTS.md).
+        default: 0
       edge_margin_px:
         type: integer
         minimum: 0

@@ -24,7 +24,13 @@ makes it work on real phone photos:
 5. Close small gaps in strokes, then fill what the outline encloses, tolerating
    gaps up to ``gap_fraction`` of the character's size: the paper inside a
    body's outline belongs to the character even when the outline is not quite
-   closed, while the space between two legs stays outside (fill_enclosed).
+   closed, while the space between two legs stays outside (fill_enclosed). With
+   ``end_closure_reach`` set (off by default: see the setting), a space closed
+   only where two strokes' sides nearly touch (a spider's knee by the next leg,
+   a hand by the head) is the paper between limbs and stays outside too, unless
+   it is coloured (a pale crayon fill) or large (a body whose outline an object
+   broke open): an outline's gap lies at a stroke's end
+   (``gaps.paper_between_sides``).
 6. Group pieces that lie close together (a head drawn apart from its neck),
    drop specks, score the groups (filled area, less for shapes that run along
    the photo's border such as a paper edge or a shadow) and keep the best as

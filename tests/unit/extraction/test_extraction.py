@@ -513,3 +513,47 @@ def test_only_the_long_bridges_that_enclose_nothing_are_dropped():
     assert kept[60, 98] and kept[114, 60], "the closing and the short bridge stay"
     assert not kept[60, 160:180].any(), "the open long bridge goes"
     assert (kept == (filled & ~(bridges & (np.arange(240)[None, :] >= 130)))).all(), "nothing else changes"
+
+
+# The paper between limbs that nearly touch (extraction.end_closure_reach, off by default).
+
+RULE_ON = dataclasses.replace(SETTINGS, end_closure_reach=1.5)
+
+
+def draw_spider(page, colour=(30, 30, 30)):
+    """A filled body with two stick legs on the right: the lower leg's knee comes within 10 px of the
+    upper leg's shin, and both legs run on to their own feet. Returns a pixel of the paper between them."""
+    cv2.circle(page, (330, 300), 80, colour, -1)
+    for a, b in [((405, 270), (540, 270)), ((540, 270), (550, 520)),  # upper leg: thigh, shin to the foot
+                 ((410, 330), (524, 310)), ((524, 310), (470, 540))]:  # lower leg: its knee by the shin
+        cv2.line(page, a, b, colour, 6)
+    return 290, 480
+
+
+def test_with_the_rule_on_the_paper_between_a_knee_and_the_next_leg_stays_outside(tmp_path):
+    page = paper(seed=21)
+    row, col = draw_spider(page)
+    path = save_jpeg(tmp_path, "spider.jpg", page)
+    assert extract(path, SETTINGS)["mask"][row, col], "off (the default), the gap closing fills the web"
+    mask = extract(path, RULE_ON)["mask"]
+    assert not mask[row, col] and mask[300, 330] and mask[520, 550], "the web is out, body and feet in"
+
+
+def test_with_the_rule_on_an_object_across_a_foot_does_not_empty_the_body(tmp_path):
+    """Regression: cutting away a wide eraser across the foot broke the outline open far from any
+    stroke end, and the rule took the whole body for paper between limbs (IoU 0.16)."""
+    page = paper(seed=12)
+    truth = draw_outline_person(page, (30, 30, 160))
+    drawn = np.zeros(page.shape[:2], np.uint8)
+    cv2.rectangle(drawn, (0, 490), (329, 566), 1, -1)
+    page[drawn > 0] = (200, 90, 110)
+    mask = extract(save_jpeg(tmp_path, "wide_eraser.jpg", page), RULE_ON)["mask"]
+    assert iou(mask, truth) > 0.9
+
+
+def test_with_the_rule_on_an_outline_person_is_cut_as_with_it_off(tmp_path):
+    page = paper(seed=1)
+    truth = draw_outline_person(page, (40, 40, 160), gap=14)
+    path = save_jpeg(tmp_path, "gap.jpg", page)
+    assert np.array_equal(extract(path, RULE_ON)["mask"], extract(path, SETTINGS)["mask"])
+    assert iou(extract(path, RULE_ON)["mask"], truth) > 0.93
