@@ -245,14 +245,14 @@ def paper_between_sides(ink: np.ndarray, gap_px: int, fat: np.ndarray, filled: n
         if shapes is None:
             count, shapes = cv2.connectedComponents(filled.view(np.uint8), connectivity=8)
             shape_area = np.bincount(shapes.ravel(), minlength=count)
-        row, col = np.argwhere(inside)[0]
         # the space itself: the inside grown back by the scale to the strokes
-        grown = cv2.dilate(np.pad(inside, gap_px).view(np.uint8), disk(gap_px)).view(bool)
-        rows = slice(max(oy + y - gap_px, 0), oy + y + height + gap_px)
-        cols = slice(max(ox + x - gap_px, 0), ox + x + width + gap_px)
-        top, left = rows.start - (oy + y - gap_px), cols.start - (ox + x - gap_px)
-        grown = grown[top : top + ink[rows, cols].shape[0], left : left + ink[rows, cols].shape[1]]
-        space = np.count_nonzero(grown & ~ink[rows, cols])
+        y0, x0 = max(oy + y - gap_px, 0), max(ox + x - gap_px, 0)
+        around = (slice(y0, min(oy + y + height + gap_px, ink.shape[0])),
+                  slice(x0, min(ox + x + width + gap_px, ink.shape[1])))
+        local = np.zeros(ink[around].shape, dtype=np.uint8)
+        local[oy + y - y0 : oy + y - y0 + height, ox + x - x0 : ox + x - x0 + width] = inside
+        space = np.count_nonzero(cv2.dilate(local, disk(gap_px)).view(bool) & ~ink[around])
+        row, col = np.argwhere(inside)[0]
         dropped[label] = space <= MAX_WEB_SHARE * shape_area[shapes[oy + y + row, ox + x + col]]
     return dropped
 
