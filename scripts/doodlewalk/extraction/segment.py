@@ -186,13 +186,13 @@ def _segment(rgb: np.ndarray, alpha: np.ndarray | None, settings: ExtractionSett
         bridged = bridge_facing_ends(ink[region], round(settings.end_gap_fraction * size), thinned=thinned)
         silhouette = rough.copy()
         gap = max(1, round(settings.gap_fraction * size / 2))
-        # A bridge longer than the gaps the fill closes anyway must close an outline.
-        # The paper between limbs whose sides nearly touch stays outside: the strength in the
-        # paper's own standard deviations tells paper from a pale fill. The stroke ends are those
-        # drawn (thinned already, for the bridges): a gap a bridge closed lay at two ends.
-        paper_sigmas = (strength[region] - mean) / max(sigma, 1e-6)
+        # With end_closure_reach, the paper between limbs whose sides nearly touch stays outside:
+        # the strength in the paper's own standard deviations tells paper from a pale fill. The
+        # stroke ends are those drawn (thinned already, for the bridges): a bridged gap lay at ends.
+        paper_sigmas = (strength[region] - mean) / max(sigma, 1e-6) if settings.end_closure_reach > 0 else None
         filled = fill_enclosed(bridged, gap, paper_sigmas, settings.end_closure_reach,
                                lambda: stroke_ends(ink[region], thinned)[1])
+        # A bridge longer than the gaps the fill closes anyway must close an outline.
         silhouette[region] = drop_open_bridges(filled, bridged & ~ink[region], ink[region], 2 * gap)
     if not silhouette.any():
         raise RefusedDrawing("no drawing found: the page looks blank")
