@@ -288,7 +288,10 @@ def enclosed_insides(ink: np.ndarray, gap_px: int, pieces: InkPieces | None = No
     if box is None:
         return result
     inside = insides[box]
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(inside.view(np.uint8), connectivity=4)
+    if closures is None:
+        count, labels = cv2.connectedComponents(inside.view(np.uint8), connectivity=4)
+    else:  # the boxes of the insides, to judge each in its own
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(inside.view(np.uint8), connectivity=4)
     radius = cv2.distanceTransform(insides.view(np.uint8), cv2.DIST_L2, 3)[box]
     keep = np.bincount(labels[radius >= gap_px], minlength=count) > 0  # somewhere at least gap_px wide
     keep[0] = False
