@@ -63,7 +63,7 @@ def test_an_outline_whose_gap_lies_at_its_stroke_ends_is_still_filled():
 
 
 @pytest.mark.parametrize("knee_gap", [1, 3, 6])
-def test_a_truly_enclosed_web_or_any_gap_stays_as_without_the_rule_where_no_side_closes_it(knee_gap):
+def test_on_a_spider_with_any_knee_gap_the_rule_only_leaves_paper_out(knee_gap):
     # The rule only leaves paper out: never adds, never takes ink or a truly enclosed inside.
     ink = spider(knee_gap)
     with_rule = fill_enclosed(ink, GAP_PX, np.zeros(ink.shape, np.float32), REACH)
